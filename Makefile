@@ -1,0 +1,121 @@
+# anamica - terminal viewer and measuring tool for 3-D medical scans.
+#   make            build build/anamica
+#   make run        install missing Debian packages, build, start on the sample
+#   make check      build and run every test (last line: "N passed, N failed")
+#   make sanitize   the tests under AddressSanitizer + UndefinedBehaviorSanitizer
+#   make bench      benchmarks against peers (never part of check)
+#   make install PREFIX=/usr/local
+# Switches (checked): WERROR=0|1  (CI sets 1)
+
+CC      ?= cc
+PREFIX  ?= /usr/local
+WERROR  ?= 0
+BUILD   ?= build
+SAN     ?= 0
+
+ifeq ($(filter $(WERROR),0 1),)
+$(error WERROR must be 0 or 1, not '$(WERROR)')
+endif
+ifeq ($(filter $(SAN),0 1),)
+$(error SAN must be 0 or 1, not '$(SAN)')
+endif
+
+PKGS     = ncursesw libsixel libpng zlib
+# Lazy (=) so that `make run` can install pkg-config and the -dev packages first.
+PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
+PKG_LIBS   = $(shell pkg-config --libs $(PKGS) 2>/dev/null)
+
+WARN    = -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
+          -Wwrite-strings -Wno-unused-parameter
+ifeq ($(WERROR),1)
+WARN   += -Werror
+endif
+OPT     = -O2 -g
+ifeq ($(SAN),1)
+OPT     = -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+endif
+CPPFLAGS += -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE
+CFLAGS  += -std=c11 $(OPT) $(WARN) -pthread
+LDLIBS  += $(PKG_LIBS) -lm -pthread
+
+LIB_SRC  = $(sort $(wildcard src/core/*.c src/io/*.c src/alg/*.c src/out/*.c))
+CLI_SRC  = $(sort $(wildcard src/cli/*.c))
+UI_SRC   = $(sort $(wildcard src/ui/*.c))
+TEST_SRC = $(sort $(wildcard tests/*.c))
+TEST_GROUPS = $(patsubst tests/t_%.c,%,$(filter tests/t_%.c,$(TEST_SRC)))
+
+LIB_OBJ  = $(LIB_SRC:%.c=$(BUILD)/%.o)
+CLI_OBJ  = $(CLI_SRC:%.c=$(BUILD)/%.o) $(UI_SRC:%.c=$(BUILD)/%.o)
+TEST_OBJ = $(TEST_SRC:%.c=$(BUILD)/%.o)
+
+BIN  = $(BUILD)/anamica
+TBIN = $(BUILD)/tests/run
+LIBA = $(BUILD)/libanamica.a
+
+.PHONY: all run check sanitize bench install clean deps check-deps lint tests
+all: $(BIN)
+
+$(BUILD)/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(PKG_CFLAGS) -MMD -MP -c $< -o $@
+
+$(LIBA): $(LIB_OBJ)
+	@rm -f $@
+	$(AR) rcs $@ $^
+
+$(BIN): $(CLI_OBJ) $(LIBA)
+	$(CC) $(CFLAGS) -o $@ $(CLI_OBJ) $(LIBA) $(LDFLAGS) $(LDLIBS)
+
+# The test list comes from the file names, so adding tests/t_x.c is enough.
+$(BUILD)/tests/groups.inc: $(TEST_SRC) Makefile
+	@mkdir -p $(dir $@)
+	@printf '%s\n' $(foreach g,$(TEST_GROUPS),'T_GROUP($(g))') > $@.tmp && mv $@.tmp $@
+
+$(BUILD)/tests/main.o: $(BUILD)/tests/groups.inc
+$(BUILD)/tests/%.o: CPPFLAGS += -I$(BUILD)/tests -Isrc
+
+$(TBIN): $(TEST_OBJ) $(LIBA)
+	$(CC) $(CFLAGS) -o $@ $(TEST_OBJ) $(LIBA) $(LDFLAGS) $(LDLIBS)
+
+tests: $(BIN) $(TBIN)
+
+check: tests
+	@sh tests/check.sh $(BUILD)
+
+sanitize:
+	$(MAKE) BUILD=build-san SAN=1 check
+
+bench: $(BIN)
+	@sh tests/bench.sh $(BUILD)
+
+deps:
+	@sh .ci/deps build
+
+run: deps
+	@$(MAKE) --no-print-directory all
+	@sh tests/demo.sh $(BUILD)
+
+install: $(BIN)
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/anamica/keymaps \
+	           $(DESTDIR)$(PREFIX)/share/man/man1
+	install -m 755 $(BIN) $(DESTDIR)$(PREFIX)/bin/anamica
+	install -m 644 keymaps/* $(DESTDIR)$(PREFIX)/share/anamica/keymaps/
+	install -m 644 doc/anamica.1 $(DESTDIR)$(PREFIX)/share/man/man1/anamica.1
+
+# Only src/ui may include curses; the core never prints.
+check-deps:
+	@! grep -rlE '#include *[<"](n?curses|ncursesw/)' src --include=*.c --include=*.h \
+	    | grep -v '^src/ui/' || (echo "curses included outside src/ui" && false)
+	@! grep -rnE '\b(printf|fprintf|puts|perror)\s*\(' src/core src/io src/alg \
+	    || (echo "the core must not print" && false)
+	@echo "check-deps: ok"
+
+lint: check-deps
+	@! grep -rnP '\t' src tests --include=*.c --include=*.h || (echo "tabs found" && false)
+	@! grep -rnE ' +$$' src tests --include=*.c --include=*.h || (echo "trailing space" && false)
+	@echo "lint: ok"
+
+clean:
+	rm -rf build build-san
+
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

@@ -1,0 +1,278 @@
+#include "vol.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "alloc.h"
+
+static const struct {
+    const char *name;
+    size_t size;
+} vol_types[VOL_TYPE_COUNT] = {
+    [VOL_TYPE_NONE] = { "none", 0 },
+    [VOL_U8] = { "uint8", 1 },   [VOL_I8] = { "int8", 1 },
+    [VOL_I16] = { "int16", 2 },  [VOL_U16] = { "uint16", 2 },
+    [VOL_I32] = { "int32", 4 },  [VOL_U32] = { "uint32", 4 },
+    [VOL_F32] = { "float32", 4 }, [VOL_F64] = { "float64", 8 },
+};
+
+size_t
+vol_type_size(VolType t)
+{
+    return (t > VOL_TYPE_NONE && t < VOL_TYPE_COUNT) ? vol_types[t].size : 0;
+}
+
+const char *
+vol_type_name(VolType t)
+{
+    return (t >= VOL_TYPE_NONE && t < VOL_TYPE_COUNT) ? vol_types[t].name : "unknown";
+}
+
+VolType
+vol_type_from_name(const char *name)
+{
+    for (int t = VOL_TYPE_NONE + 1; t < VOL_TYPE_COUNT; t++) {
+        if (name && strcmp(name, vol_types[t].name) == 0) {
+            return (VolType)t;
+        }
+    }
+    return VOL_TYPE_NONE;
+}
+
+int
+vol_dims_check(const int64_t dim[3], VolType t, const char *what, Err *e)
+{
+    static const char axis[] = "xyz";
+    if (!what) {
+        what = "volume";
+    }
+    if (vol_type_size(t) == 0) {
+        return err_set(e, ERR_UNSUPPORTED, "%s: unknown sample type", what);
+    }
+    for (int i = 0; i < 3; i++) {
+        if (dim[i] < 1) {
+            return err_set(e, ERR_FORMAT, "%s: %c dimension is %lld; it must be at least 1",
+                           what, axis[i], (long long)dim[i]);
+        }
+        if (dim[i] > VOL_DIM_MAX) {
+            return err_set(e, ERR_RANGE, "%s: %c dimension %lld is larger than %d",
+                           what, axis[i], (long long)dim[i], VOL_DIM_MAX);
+        }
+    }
+    /* Each factor is <= 65535, so the product of three fits in 64 bits. */
+    uint64_t n = (uint64_t)dim[0] * (uint64_t)dim[1] * (uint64_t)dim[2];
+    double bytes = (double)n * (double)vol_type_size(t);
+    if (bytes > (double)alloc_limit_get() || bytes > (double)SIZE_MAX) {
+        char b1[32], b2[32];
+        return err_set(e, ERR_NOMEM, "%s: %lldx%lldx%lld %s would need %s, more than the %s "
+                       "anamica may use (set ANAMICA_MEM_LIMIT to change)", what,
+                       (long long)dim[0], (long long)dim[1], (long long)dim[2],
+                       vol_type_name(t), alloc_size_str(b1, sizeof b1, bytes),
+                       alloc_size_str(b2, sizeof b2, (double)alloc_limit_get()));
+    }
+    return ERR_OK;
+}
+
+Vol *
+vol_new(VolType t, const size_t dim[3], const char *what, Err *e)
+{
+    int64_t d[3] = { (int64_t)dim[0], (int64_t)dim[1], (int64_t)dim[2] };
+    if (dim[0] > VOL_DIM_MAX || dim[1] > VOL_DIM_MAX || dim[2] > VOL_DIM_MAX) {
+        d[0] = d[0] > VOL_DIM_MAX ? VOL_DIM_MAX + 1 : d[0];
+        d[1] = d[1] > VOL_DIM_MAX ? VOL_DIM_MAX + 1 : d[1];
+        d[2] = d[2] > VOL_DIM_MAX ? VOL_DIM_MAX + 1 : d[2];
+    }
+    if (vol_dims_check(d, t, what, e)) {
+        return NULL;
+    }
+    Vol *v = alloc_zero(1, sizeof *v, "volume header", e);
+    if (!v) {
+        return NULL;
+    }
+    memcpy(v->dim, dim, sizeof v->dim);
+    v->type = t;
+    v->data = alloc_array(dim[0] * dim[1] * dim[2], vol_type_size(t), what, e);
+    if (!v->data) {
+        alloc_free(v);
+        return NULL;
+    }
+    atomic_init(&v->refs, 1);
+    atomic_init(&v->fview, NULL);
+    v->slope = 1.0;
+    v->inter = 0.0;
+    v->n_frames = 1;
+    vol_spacing_set(v, 1.0, 1.0, 1.0);
+    return v;
+}
+
+Vol *
+vol_new_like(const Vol *like, VolType t, Err *e)
+{
+    Vol *v = vol_new(t, like->dim, "volume", e);
+    if (v) {
+        v->ijk_to_ras = like->ijk_to_ras;
+        memcpy(v->spacing, like->spacing, sizeof v->spacing);
+        v->xform = like->xform;
+        v->slope = like->slope;
+        v->inter = like->inter;
+    }
+    return v;
+}
+
+Vol *
+vol_ref(Vol *v)
+{
+    if (v) {
+        atomic_fetch_add(&v->refs, 1);
+    }
+    return v;
+}
+
+void
+vol_unref(Vol *v)
+{
+    if (!v || atomic_fetch_sub(&v->refs, 1) != 1) {
+        return;
+    }
+    float *fv = atomic_load(&v->fview);
+    if (fv && (void *)fv != v->data) {
+        alloc_free(fv);
+    }
+    alloc_free(v->data);
+    alloc_free(v);
+}
+
+size_t
+vol_count(const Vol *v)
+{
+    return v->dim[0] * v->dim[1] * v->dim[2];
+}
+
+size_t
+vol_bytes(const Vol *v)
+{
+    return vol_count(v) * vol_type_size(v->type);
+}
+
+void
+vol_geometry_set(Vol *v, const Mat4 *ijk_to_ras, VolXform src)
+{
+    v->ijk_to_ras = *ijk_to_ras;
+    v->xform = src;
+    for (int c = 0; c < 3; c++) {
+        v->spacing[c] = mat4_col_norm(ijk_to_ras, c);
+    }
+}
+
+void
+vol_spacing_set(Vol *v, double sx, double sy, double sz)
+{
+    Mat4 m;
+    mat4_identity(&m);
+    m.m[0][0] = sx;
+    m.m[1][1] = sy;
+    m.m[2][2] = sz;
+    vol_geometry_set(v, &m, VOL_XFORM_NONE);
+}
+
+double
+vol_raw_at(const Vol *v, size_t i)
+{
+    switch (v->type) {
+    case VOL_U8: return ((const uint8_t *)v->data)[i];
+    case VOL_I8: return ((const int8_t *)v->data)[i];
+    case VOL_I16: return ((const int16_t *)v->data)[i];
+    case VOL_U16: return ((const uint16_t *)v->data)[i];
+    case VOL_I32: return ((const int32_t *)v->data)[i];
+    case VOL_U32: return ((const uint32_t *)v->data)[i];
+    case VOL_F32: return ((const float *)v->data)[i];
+    case VOL_F64: return ((const double *)v->data)[i];
+    default: return NAN;
+    }
+}
+
+double
+vol_value_at(const Vol *v, size_t i)
+{
+    return vol_raw_at(v, i) * v->slope + v->inter;
+}
+
+/* One loop per type so the conversion vectorises; why a macro: eight
+ * identical bodies differing only in the element type. */
+#define VOL__CONVERT(T)                                             \
+    do {                                                            \
+        const T *src = (const T *)v->data;                          \
+        for (size_t i = 0; i < n; i++) {                            \
+            out[i] = (float)((double)src[i] * slope + inter);       \
+        }                                                           \
+    } while (0)
+
+const float *
+vol_values(Vol *v, Err *e)
+{
+    float *fv = atomic_load(&v->fview);
+    if (fv) {
+        return fv;
+    }
+    if (v->type == VOL_F32 && v->slope == 1.0 && v->inter == 0.0) {
+        fv = (float *)v->data;
+    } else {
+        size_t n = vol_count(v);
+        float *out = alloc_array(n, sizeof(float), "float copy of the volume", e);
+        if (!out) {
+            return NULL;
+        }
+        double slope = v->slope, inter = v->inter;
+        switch (v->type) {
+        case VOL_U8: VOL__CONVERT(uint8_t); break;
+        case VOL_I8: VOL__CONVERT(int8_t); break;
+        case VOL_I16: VOL__CONVERT(int16_t); break;
+        case VOL_U16: VOL__CONVERT(uint16_t); break;
+        case VOL_I32: VOL__CONVERT(int32_t); break;
+        case VOL_U32: VOL__CONVERT(uint32_t); break;
+        case VOL_F32: VOL__CONVERT(float); break;
+        case VOL_F64: VOL__CONVERT(double); break;
+        default: break;
+        }
+        fv = out;
+    }
+    float *expected = NULL;
+    if (!atomic_compare_exchange_strong(&v->fview, &expected, fv)) {
+        if ((void *)fv != v->data) {
+            alloc_free(fv); /* another thread won the race; use its copy */
+        }
+        fv = expected;
+    }
+    return fv;
+}
+
+void
+vol_range(const Vol *v, double *lo, double *hi)
+{
+    double a = INFINITY, b = -INFINITY;
+    size_t n = vol_count(v);
+    for (size_t i = 0; i < n; i++) {
+        double x = vol_raw_at(v, i);
+        if (x < a) {
+            a = x;
+        }
+        if (x > b) {
+            b = x;
+        }
+    }
+    if (a > b) {
+        *lo = *hi = NAN;
+        return;
+    }
+    a = a * v->slope + v->inter;
+    b = b * v->slope + v->inter;
+    *lo = a < b ? a : b;
+    *hi = a < b ? b : a;
+}
+
+void
+vol_index_to_ras(const Vol *v, const double ijk[3], double ras[3])
+{
+    mat4_apply(ras, &v->ijk_to_ras, ijk);
+}

@@ -1,0 +1,121 @@
+/* vol.h - the scalar volume: samples, geometry and value scaling.
+ *
+ * Layer: core.  A Vol holds nx*ny*nz samples (x fastest, then y, then z) in
+ * their original storage type (uint8 ... float64), the affine map from voxel
+ * index (i,j,k) to patient coordinates (RAS+, mm) and the linear value scaling
+ * value = raw * slope + inter.  Keeping the native type makes every format
+ * round trip bit-exact and keeps a 512x512x400 int16 CT at 200 MiB; kernels
+ * that want floats ask for vol_values(), a float32 view made once on demand
+ * and shared (it is the data itself for unscaled float32 volumes).
+ *
+ * Ownership: volumes are reference counted (vol_ref/vol_unref) because a
+ * window and several jobs read the same scan at once.  A volume is mutable
+ * only until it is published (handed to a second owner); after that treat it
+ * as read-only -- a change makes a new volume.
+ * Thread safety: vol_ref, vol_unref and vol_values may be called from any
+ * thread on a published volume.
+ */
+#ifndef ANAMICA_VOL_H
+#define ANAMICA_VOL_H
+
+#include <stdatomic.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "err.h"
+#include "mat.h"
+
+typedef enum {
+    VOL_TYPE_NONE = 0,
+    VOL_U8,
+    VOL_I8,
+    VOL_I16,
+    VOL_U16,
+    VOL_I32,
+    VOL_U32,
+    VOL_F32,
+    VOL_F64,
+    VOL_TYPE_COUNT
+} VolType;
+
+/* Where the index-to-patient matrix came from, best first for display. */
+typedef enum {
+    VOL_XFORM_NONE = 0,   /* spacing only: orientation unknown, shown as RAS */
+    VOL_XFORM_QFORM,      /* NIfTI qform */
+    VOL_XFORM_SFORM,      /* NIfTI sform */
+    VOL_XFORM_HEADER,     /* MetaImage TransformMatrix/Offset */
+    VOL_XFORM_DICOM,      /* DICOM Image Position/Orientation (Patient) */
+    VOL_XFORM_COUNT
+} VolXform;
+
+/* Largest size of one axis.  Bigger than any scanner makes (DICOM allows
+ * 65535 rows), small enough that index arithmetic in int never overflows. */
+#define VOL_DIM_MAX 65535
+
+typedef struct Vol {
+    atomic_int refs;
+    size_t dim[3];           /* nx, ny, nz, each >= 1 */
+    double spacing[3];       /* mm; kept equal to the column norms of ijk_to_ras */
+    Mat4 ijk_to_ras;         /* voxel index -> patient RAS+ mm */
+    VolXform xform;          /* how ijk_to_ras was obtained */
+    VolType type;            /* storage type of data (the file's datatype) */
+    double slope, inter;     /* value = raw * slope + inter */
+    void *data;              /* owned: dim product samples of `type` */
+    _Atomic(float *) fview;  /* lazily made float values; may alias data */
+    int n_frames;            /* frames (4th dimension) in the file; 1 for 3-D */
+    int frame;               /* which frame this volume holds */
+    char format[48];         /* e.g. "NIfTI-1 (gzip)", "DICOM series (5 files)" */
+    char descrip[81];        /* free text from the header, may be empty */
+} Vol;
+
+/* Bytes per sample, short name ("int16"), or VOL_TYPE_NONE for an unknown name. */
+size_t vol_type_size(VolType t);
+const char *vol_type_name(VolType t);
+VolType vol_type_from_name(const char *name);
+
+/* Checks dims before anything is allocated: each in 1..VOL_DIM_MAX, the
+ * sample count and byte size without overflow and within the memory limit.
+ * `what` names the file in the message. */
+int vol_dims_check(const int64_t dim[3], VolType t, const char *what, Err *e);
+
+/* New volume with refs = 1, uninitialised samples, identity scaling,
+ * 1 mm spacing and an identity orientation.  NULL + e on failure. */
+Vol *vol_new(VolType t, const size_t dim[3], const char *what, Err *e);
+
+/* New volume with the same dims, geometry and scaling as `like`, of type t. */
+Vol *vol_new_like(const Vol *like, VolType t, Err *e);
+
+Vol *vol_ref(Vol *v);           /* returns v; NULL-safe */
+void vol_unref(Vol *v);         /* frees at zero; NULL-safe */
+
+size_t vol_count(const Vol *v); /* nx*ny*nz */
+size_t vol_bytes(const Vol *v); /* vol_count * sample size */
+
+/* Sets the index->patient matrix and refreshes spacing from it. */
+void vol_geometry_set(Vol *v, const Mat4 *ijk_to_ras, VolXform src);
+
+/* Sets a diagonal geometry: spacing sx,sy,sz and origin 0, axes RAS. */
+void vol_spacing_set(Vol *v, double sx, double sy, double sz);
+
+/* Raw (unscaled) sample i as double; value (scaled) sample i. */
+double vol_raw_at(const Vol *v, size_t i);
+double vol_value_at(const Vol *v, size_t i);
+
+static inline size_t
+vol_index(const Vol *v, size_t x, size_t y, size_t z)
+{
+    return x + v->dim[0] * (y + v->dim[1] * z);
+}
+
+/* Float32 view of the scaled values, made on first use and kept with the
+ * volume (thread-safe; two racing callers agree on one buffer).  NULL + e
+ * if memory runs out. */
+const float *vol_values(Vol *v, Err *e);
+
+/* Range of the scaled values (NaN samples skipped; both NaN if none). */
+void vol_range(const Vol *v, double *lo, double *hi);
+
+/* Patient position (RAS mm) of a voxel index (fractional indices allowed). */
+void vol_index_to_ras(const Vol *v, const double ijk[3], double ras[3]);
+
+#endif
