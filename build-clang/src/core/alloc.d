@@ -1,0 +1,6 @@
+build-clang/src/core/alloc.o: src/core/alloc.c src/core/alloc.h \
+  src/core/err.h
+
+src/core/alloc.h:
+
+src/core/err.h:

@@ -1,0 +1,6 @@
+build-clang/src/core/orient.o: src/core/orient.c src/core/orient.h \
+  src/core/mat.h
+
+src/core/orient.h:
+
+src/core/mat.h:

@@ -1,0 +1,3 @@
+build-clang/src/out/term.o: src/out/term.c src/out/term.h
+
+src/out/term.h:

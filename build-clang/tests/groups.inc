@@ -1,0 +1,2 @@
+T_GROUP(core)
+T_GROUP(nii)

@@ -1,0 +1,6 @@
+build-clang/tests/main.o: tests/main.c tests/t.h \
+  build-clang/tests/groups.inc
+
+tests/t.h:
+
+build-clang/tests/groups.inc:

@@ -1,0 +1,76 @@
+#include "pctl.h"
+
+#include <math.h>
+
+#include "../core/alloc.h"
+
+enum { PCTL_BINS = 4096 };
+
+static int
+pctl_values(const float *f, size_t n, size_t stride, double p_lo, double p_hi, double *lo,
+            double *hi, Err *e)
+{
+    double a = INFINITY, b = -INFINITY;
+    size_t cnt = 0;
+    for (size_t i = 0; i < n; i += stride) {
+        double x = f[i];
+        if (isfinite(x)) {
+            a = x < a ? x : a;
+            b = x > b ? x : b;
+            cnt++;
+        }
+    }
+    if (!cnt) {
+        *lo = *hi = NAN;
+        return ERR_OK;
+    }
+    if (a == b) {
+        *lo = *hi = a;
+        return ERR_OK;
+    }
+    size_t *bins = alloc_zero(PCTL_BINS, sizeof *bins, "histogram", e);
+    if (!bins) {
+        return ERR_NOMEM;
+    }
+    double scale = PCTL_BINS / (b - a);
+    for (size_t i = 0; i < n; i += stride) {
+        double x = f[i];
+        if (isfinite(x)) {
+            long k = (long)((x - a) * scale);
+            bins[k >= PCTL_BINS ? PCTL_BINS - 1 : k]++;
+        }
+    }
+    double want[2] = { p_lo, p_hi }, res[2];
+    for (int q = 0; q < 2; q++) {
+        double target = want[q] / 100.0 * (double)cnt;
+        double acc = 0;
+        int k = 0;
+        while (k < PCTL_BINS - 1 && acc + (double)bins[k] < target) {
+            acc += (double)bins[k++];
+        }
+        double frac = bins[k] ? (target - acc) / (double)bins[k] : 0.0;
+        frac = frac < 0 ? 0 : (frac > 1 ? 1 : frac);
+        res[q] = a + (k + frac) / scale;
+    }
+    alloc_free(bins);
+    *lo = res[0];
+    *hi = res[1];
+    return ERR_OK;
+}
+
+int
+pctl_vol(Vol *v, double p_lo, double p_hi, double *lo, double *hi, Err *e)
+{
+    const float *f = vol_values(v, e);
+    if (!f) {
+        return ERR_NOMEM;
+    }
+    return pctl_values(f, vol_count(v), 1, p_lo, p_hi, lo, hi, e);
+}
+
+int
+pctl_img(const Img *im, double p_lo, double p_hi, double *lo, double *hi, Err *e)
+{
+    size_t n = (size_t)im->w * (size_t)im->h * (size_t)im->nc;
+    return pctl_values(im->data, n, 1, p_lo, p_hi, lo, hi, e);
+}

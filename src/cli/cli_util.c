@@ -1,0 +1,271 @@
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "../core/draw.h"
+#include "../core/pix.h"
+#include "../io/rfile.h"
+#include "../out/out_png.h"
+#include "../out/out_sixel.h"
+#include "cli.h"
+
+const char *cli_cmdline = "anamica";
+
+int
+cli_fail(const Err *e)
+{
+    fprintf(stderr, "anamica: %s\n", e->msg[0] ? e->msg : err_code_name(e->code));
+    return e->code == ERR_USAGE ? CLI_USAGE : CLI_ERROR;
+}
+
+int
+cli_usage(const char *cmd, const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, "anamica %s: ", cmd);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fprintf(stderr, "\ntry 'anamica %s --help'\n", cmd);
+    return CLI_USAGE;
+}
+
+bool
+cli_is_help(const char *arg)
+{
+    return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
+}
+
+bool
+cli_opt(char **argv, int argc, int *i, const char *name, const char **val)
+{
+    const char *a = argv[*i];
+    size_t n = strlen(name);
+    if (strncmp(a, name, n) != 0) {
+        return false;
+    }
+    if (a[n] == '=') {
+        *val = a + n + 1;
+        return true;
+    }
+    if (a[n] != '\0') {
+        return false;
+    }
+    if (*i + 1 >= argc) {
+        *val = NULL; /* caller reports the missing value */
+        return true;
+    }
+    *val = argv[++*i];
+    return true;
+}
+
+bool
+cli_flag(char **argv, int *i, const char *name)
+{
+    return strcmp(argv[*i], name) == 0;
+}
+
+const char *const cli_input_help =
+    "input options:\n"
+    "  --frame N              frame of a 4-D file (0-based, default 0)\n"
+    "  --raw NX,NY,NZ         headerless data with these dimensions, and:\n"
+    "    --type T             uint8 int8 int16 uint16 int32 uint32 float32 float64\n"
+    "    --endian little|big  byte order (default little)\n"
+    "    --spacing SX,SY,SZ   voxel size in mm (default 1,1,1)\n"
+    "    --skip BYTES         header bytes before the samples\n"
+    "  --slice-spacing MM     slice spacing of a stack of 2-D files (default 1)\n"
+    "  FILE may be NIfTI (.nii .nii.gz .hdr/.img), MetaImage (.mha .mhd), DICOM (a\n"
+    "  file, or a folder holding a series), PNG or PGM; several 2-D files or a\n"
+    "  folder of them make a volume.\n";
+
+bool
+cli_input_opt(CliInput *in, char **argv, int argc, int *i)
+{
+    const char *v;
+    struct {
+        const char *name;
+        const char **slot;
+    } opts[] = {
+        { "--frame", &in->frame }, { "--raw", &in->raw }, { "--type", &in->type },
+        { "--endian", &in->endian }, { "--spacing", &in->spacing }, { "--skip", &in->skip },
+        { "--slice-spacing", &in->slice_mm },
+    };
+    for (size_t k = 0; k < sizeof opts / sizeof opts[0]; k++) {
+        if (cli_opt(argv, argc, i, opts[k].name, &v)) {
+            *opts[k].slot = v ? v : "";
+            return true;
+        }
+    }
+    return false;
+}
+
+int
+cli_input_load(const CliInput *in, Vol **out)
+{
+    Err e;
+    err_clear(&e);
+    VioOpts o = { -1, NULL, 0.0 };
+    RawSpec spec;
+    if (in->n_paths < 1) {
+        fprintf(stderr, "anamica: no input file given\n");
+        return CLI_USAGE;
+    }
+    if (in->frame) {
+        long f;
+        if (!cli_parse_long(in->frame, &f) || f < 0 || f > 1000000) {
+            fprintf(stderr, "anamica: --frame '%s' is not a frame number (0, 1, ...)\n",
+                    in->frame);
+            return CLI_USAGE;
+        }
+        o.frame = (int)f;
+    }
+    if (in->slice_mm) {
+        if (!cli_parse_double(in->slice_mm, &o.slice_mm) || !(o.slice_mm > 0)) {
+            fprintf(stderr, "anamica: --slice-spacing '%s' is not a positive number of mm\n",
+                    in->slice_mm);
+            return CLI_USAGE;
+        }
+    }
+    if (in->raw) {
+        if (raw_spec_parse(&spec, in->raw, in->type, in->endian, in->spacing, in->skip, &e)) {
+            return cli_fail(&e);
+        }
+        o.raw = &spec;
+    } else if (in->type || in->endian || in->spacing || in->skip) {
+        fprintf(stderr, "anamica: --type, --endian, --spacing and --skip need --raw DIMS\n");
+        return CLI_USAGE;
+    }
+    if (vio_read_many(out, in->paths, in->n_paths, &o, &e)) {
+        return cli_fail(&e);
+    }
+    return CLI_OK;
+}
+
+bool
+cli_parse_double(const char *s, double *out)
+{
+    if (!s || !*s) {
+        return false;
+    }
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (*end != '\0' || errno == ERANGE || !isfinite(v)) {
+        return false;
+    }
+    *out = v;
+    return true;
+}
+
+bool
+cli_parse_long(const char *s, long *out)
+{
+    if (!s || !*s) {
+        return false;
+    }
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (*end != '\0' || errno == ERANGE) {
+        return false;
+    }
+    *out = v;
+    return true;
+}
+
+bool
+cli_parse_range(const char *s, double *lo, double *hi)
+{
+    if (!s) {
+        return false;
+    }
+    /* the separator is the first ':' after the first character, so "-1000:400" works */
+    const char *c = strchr(s + 1, ':');
+    if (!c || c == s) {
+        return false;
+    }
+    char a[64];
+    size_t n = (size_t)(c - s);
+    if (n >= sizeof a) {
+        return false;
+    }
+    memcpy(a, s, n);
+    a[n] = '\0';
+    return cli_parse_double(a, lo) && cli_parse_double(c + 1, hi) && *hi > *lo;
+}
+
+static void
+cli_labels_draw(Pix *p, const Img *im)
+{
+    static const uint8_t yellow[3] = { 255, 220, 0 }, black[3] = { 0, 0, 0 };
+    int scale = (p->w >= 384 && p->h >= 384) ? 2 : 1;
+    int th = draw_text_height(scale), m = 2 * scale;
+    const char *l = im->edge[IMG_EDGE_LEFT], *r = im->edge[IMG_EDGE_RIGHT];
+    const char *t = im->edge[IMG_EDGE_TOP], *b = im->edge[IMG_EDGE_BOTTOM];
+    draw_text_halo(p, m, (p->h - th) / 2, l, scale, yellow, black);
+    draw_text_halo(p, p->w - m - draw_text_width(r, scale), (p->h - th) / 2, r, scale, yellow, black);
+    draw_text_halo(p, (p->w - draw_text_width(t, scale)) / 2, m, t, scale, yellow, black);
+    draw_text_halo(p, (p->w - draw_text_width(b, scale)) / 2, p->h - m - th, b, scale, yellow, black);
+}
+
+int
+cli_img_write(const char *path, const Img *im, double lo, double hi, bool labels)
+{
+    Err e;
+    err_clear(&e);
+    if (vio_is_volume_name(path)) {
+        return vio_write_img(path, im, &e) ? cli_fail(&e) : CLI_OK;
+    }
+    bool sixel = strcmp(path, "-") == 0 || rfile_has_suffix(path, ".six")
+              || rfile_has_suffix(path, ".sixel");
+    if (!sixel && !rfile_has_suffix(path, ".png")) {
+        fprintf(stderr, "anamica: %s: cannot tell the output format from the name (use .png, "
+                ".six, - for sixel on the terminal, or .mha/.nii for values)\n", path);
+        return CLI_USAGE;
+    }
+    Pix *p = pix_from_img(im, lo, hi, &e);
+    if (!p) {
+        return cli_fail(&e);
+    }
+    bool has_letters = im->edge[0][0] && im->edge[1][0] && im->edge[2][0] && im->edge[3][0];
+    if (labels && has_letters && p->w >= 64 && p->h >= 64) {
+        if (p->nc == 1) {
+            /* letters are drawn in colour, so they never read as anatomy */
+            Pix *rgb = pix_new(p->w, p->h, 3, &e);
+            if (!rgb) {
+                pix_free(p);
+                return cli_fail(&e);
+            }
+            for (size_t i = 0; i < (size_t)p->w * (size_t)p->h; i++) {
+                memset(rgb->data + 3 * i, p->data[i], 3);
+            }
+            pix_free(p);
+            p = rgb;
+        }
+        cli_labels_draw(p, im);
+    }
+    int rc = sixel ? out_sixel_write_path(path, p, 256, &e)
+                   : out_png_write(path, p, cli_cmdline, &e);
+    pix_free(p);
+    return rc ? cli_fail(&e) : CLI_OK;
+}
+
+void
+cli_json_str(FILE *fp, const char *s)
+{
+    fputc('"', fp);
+    for (; s && *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\') {
+            fprintf(fp, "\\%c", c);
+        } else if (c < 0x20) {
+            fprintf(fp, "\\u%04x", c);
+        } else {
+            fputc(c, fp);
+        }
+    }
+    fputc('"', fp);
+}
