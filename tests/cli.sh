@@ -36,7 +36,7 @@ check_info() { # FILE DIMS SPACING TYPE
 }
 check_info $S/ch2.nii.gz "181, 217, 181" "1, 1, 1" uint8
 check_info $S/stent.nii.gz "128, 128, 256" "1, 1, 1" int16
-check_info $S/example4d.nii.gz "128, 96, 24" "2, 2, 2.20000005" int16
+check_info $S/example4d.nii.gz "128, 96, 24" "2, 2, 2.199999" int16
 check_info $S/small_64D.nii "10, 10, 10" "2, 2, 2" int16
 check_info $S/aniso_vox.nii.gz "58, 58, 24" "4, 4, 5" int16
 check_info $S/CT_small.dcm "128, 128, 1" "0.661468, 0.661468, 5" int16

@@ -1,10 +1,12 @@
 /* Tests of the MetaImage reader and writer: round trips of every sample type
  * (.mha, .mhd + .raw, compressed), hand-written headers with known geometry,
  * HeaderSize, 4-D frames and malformed files.  Fixtures are made here. */
+#include <dirent.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <zlib.h>
 
@@ -65,7 +67,7 @@ mk_vol(VolType t)
         return NULL;
     }
     unsigned char *p = v->data;
-    size_t size = vol_type_size(t), n = vol_count(v);
+    size_t n = vol_count(v);
     for (size_t i = 0; i < n; i++) {
         double x = (double)i * 37.0 - 900.0;
         switch (t) {
@@ -80,7 +82,6 @@ mk_vol(VolType t)
         default: break;
         }
     }
-    (void)size;
     /* A rotation of 30 degrees about z, anisotropic spacing, an offset. */
     Mat4 m;
     mat4_identity(&m);
@@ -364,14 +365,16 @@ malformed_headers(void)
     T_CONTAINS(e.msg, "no DimSize");
     T_EQ(read_hdr("NDims = 3\nDimSize = 2 2 2\nElementDataFile = LOCAL\n", 8, &e), ERR_FORMAT);
     T_CONTAINS(e.msg, "no ElementType");
-    T_EQ(read_hdr("NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\n", 8, &e), ERR_FORMAT);
+    T_EQ(read_hdr("NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\n", 0, &e), ERR_FORMAT);
     T_CONTAINS(e.msg, "no ElementDataFile");
+    T_EQ(read_hdr("NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\n", 8, &e), ERR_FORMAT);
+    T_CONTAINS(e.msg, "binary bytes before any ElementDataFile");
     T_EQ(read_hdr("NDims = 3\nDimSize = 2 0 2\nElementType = MET_UCHAR\n"
                   "ElementDataFile = LOCAL\n", 8, &e), ERR_FORMAT);
     T_CONTAINS(e.msg, "y dimension is 0");
     T_EQ(read_hdr("NDims = 3\nDimSize = 2 2 -4\nElementType = MET_UCHAR\n"
                   "ElementDataFile = LOCAL\n", 8, &e), ERR_FORMAT);
-    T_CONTAINS(e.msg, "z dimension is -1");
+    T_CONTAINS(e.msg, "z dimension is -4");
     T_EQ(read_hdr("NDims = 3\nDimSize = 2 2\nElementType = MET_UCHAR\n"
                   "ElementDataFile = LOCAL\n", 8, &e), ERR_FORMAT);
     T_CONTAINS(e.msg, "DimSize has 2 values but NDims = 3");
@@ -518,6 +521,20 @@ written_header_text(void)
     T_EQ(mha_write(t_tmp("hdr.nii"), v, false, &e), ERR_USAGE);
     T_EQ(mha_write(t_tmp("no/such/dir/x.mha"), v, false, &e), ERR_IO);
     T_EQ(mha_write(t_tmp("no/such/dir/x.mhd"), v, false, &e), ERR_IO);
+    /* The header cannot replace a folder: an error, and no temporary file stays. */
+    T_EQ(mkdir(t_tmp("isdir.mhd"), 0755), 0);
+    T_EQ(mha_write(t_tmp("isdir.mhd"), v, false, &e), ERR_IO);
+    char dir[600];
+    snprintf(dir, sizeof dir, "%s", t_tmp("x"));
+    dir[strlen(dir) - 2] = '\0';
+    DIR *dp = opendir(dir);
+    T_CHECK(dp != NULL);
+    for (struct dirent *de; dp && (de = readdir(dp)) != NULL;) {
+        T_CHECK(strstr(de->d_name, ".tmp") == NULL);
+    }
+    if (dp) {
+        closedir(dp);
+    }
     vol_unref(v);
 }
 

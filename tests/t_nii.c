@@ -860,6 +860,41 @@ corrupt_gzip_is_an_error(void)
     vol_unref(v);
 }
 
+/* Injected allocation failures are reported, leak nothing and leave no file. */
+static void
+allocation_failures(void)
+{
+    small_init();
+    H h;
+    h_default(&h);
+    const char *p = h_write("alloc.nii", &h, false, 352, small_data, sizeof small_data);
+    int n_fail = 0;
+    for (int k = 1; k <= 3; k++) {
+        Err e;
+        err_clear(&e);
+        Vol *v = NULL;
+        alloc_fail_after(k);
+        int rc = nii_read(&v, p, 0, &e);
+        alloc_fail_after(0);
+        T_CHECK(rc == ERR_OK || rc == ERR_NOMEM);
+        T_CHECK((rc == ERR_OK) == (v != NULL));
+        n_fail += rc == ERR_NOMEM;
+        vol_unref(v);
+    }
+    T_EQ(n_fail, 2);             /* the volume record and its samples */
+    Vol *v = pattern_vol(VOL_F64, 4, 4, 4);
+    if (v) {
+        Err e;
+        const char *q = t_tmp("alloc_be.nii");
+        alloc_fail_after(1);     /* the byte-swap buffer */
+        T_EQ(nii_write_ex(q, v, true, &e), ERR_NOMEM);
+        alloc_fail_after(0);
+        T_CHECK(!exists(q));
+        T_EQ(tmp_count("alloc_be.nii.tmp"), 0);
+        vol_unref(v);
+    }
+}
+
 /* ---- the samples (reference values from nibabel 5.0) ---- */
 
 static double
@@ -1112,6 +1147,7 @@ t_nii(void)
     T_RUN(probe_by_name_and_content);
     T_RUN(malformed_headers);
     T_RUN(corrupt_gzip_is_an_error);
+    T_RUN(allocation_failures);
     T_RUN(sample_ch2);
     T_RUN(sample_stent);
     T_RUN(sample_example4d);

@@ -31,7 +31,8 @@ info_json(FILE *fp, const Vol *v, const char *path, double lo, double hi, const 
     cli_json_str(fp, v->format);
     fprintf(fp, ", \"dims\": [%zu, %zu, %zu], \"frames\": %d, \"frame\": %d", v->dim[0],
             v->dim[1], v->dim[2], v->n_frames, v->frame);
-    fprintf(fp, ", \"spacing\": [%.9g, %.9g, %.9g]", v->spacing[0], v->spacing[1],
+    /* 7 digits: headers store geometry as float32, more digits are noise */
+    fprintf(fp, ", \"spacing\": [%.7g, %.7g, %.7g]", v->spacing[0], v->spacing[1],
             v->spacing[2]);
     fprintf(fp, ", \"datatype\": \"%s\", \"slope\": %.9g, \"inter\": %.9g",
             vol_type_name(v->type), v->slope, v->inter);

@@ -255,8 +255,8 @@ mha_header_read(MhaHdr *h, const char *path, Err *e)
         size_t len = nl ? (size_t)(nl - s) : got - pos;
         pos += len + (nl ? 1 : 0);
         if (memchr(s, '\0', len)) {
-            rc = err_set(e, ERR_FORMAT, "%s: header line %d holds binary bytes; not a "
-                         "MetaImage header (or ElementDataFile is missing)", path, line);
+            rc = err_set(e, ERR_FORMAT, "%s: header line %d holds binary bytes before any "
+                         "ElementDataFile; not a MetaImage header", path, line);
             break;
         }
         s[len] = '\0';
@@ -583,7 +583,7 @@ mha_read(Vol **out, const char *path, int frame, Err *e)
     int64_t d[3] = { 1, 1, 1 };
     for (int i = 0; i < 3 && i < h.ndims; i++) {
         /* Clamped so the conversion is defined; still far too big for vol_dims_check. */
-        double x = h.dim[i] > 1e9 ? 1e9 : (h.dim[i] < -1 ? -1 : h.dim[i]);
+        double x = h.dim[i] > 1e9 ? 1e9 : (h.dim[i] < -1e9 ? -1e9 : h.dim[i]);
         d[i] = (int64_t)x;
     }
     if ((rc = vol_dims_check(d, h.type, path, e)) != 0) {

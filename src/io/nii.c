@@ -421,9 +421,10 @@ nii_open_img(RFile *f, const char *given, const char *hdr, Err *e)
 }
 
 static int
-nii_read_data(Vol *v, RFile *f, uint64_t offset, bool swap, bool last, Err *e)
+nii_read_data(Vol *v, RFile *f, uint64_t offset, int frame, bool last, bool swap, Err *e)
 {
-    int rc = rfile_seek(f, offset, "the header extension", e);
+    int rc = rfile_seek(f, offset, frame > 0 ? "the frames before the one wanted"
+                                             : "the header extension", e);
     if (rc) {
         return rc;
     }
@@ -516,7 +517,7 @@ nii_read(Vol **out, const char *path, int frame, Err *e)
         return e ? e->code : ERR_NOMEM;
     }
     uint64_t off = (uint64_t)vo + (uint64_t)frame * (uint64_t)vol_bytes(v);
-    rc = nii_read_data(v, &f, off, swap, frame == n_frames - 1, e);
+    rc = nii_read_data(v, &f, off, frame, frame == n_frames - 1, swap, e);
     rfile_close(&f);
     if (rc) {
         vol_unref(v);

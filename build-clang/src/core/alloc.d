@@ -1,6 +1,0 @@
-build-clang/src/core/alloc.o: src/core/alloc.c src/core/alloc.h \
-  src/core/err.h
-
-src/core/alloc.h:
-
-src/core/err.h:

@@ -1,3 +1,0 @@
-build-clang/src/core/mat.o: src/core/mat.c src/core/mat.h
-
-src/core/mat.h:

@@ -1,3 +1,0 @@
-build-clang/src/out/term.o: src/out/term.c src/out/term.h
-
-src/out/term.h:

@@ -1,2 +1,0 @@
-T_GROUP(core)
-T_GROUP(nii)

@@ -1,6 +1,0 @@
-build-clang/tests/main.o: tests/main.c tests/t.h \
-  build-clang/tests/groups.inc
-
-tests/t.h:
-
-build-clang/tests/groups.inc:
