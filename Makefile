@@ -85,7 +85,10 @@ check: tests
 sanitize:
 	$(MAKE) BUILD=build-san SAN=1 check
 
-bench: $(BIN)
+$(BUILD)/bench_io: tests/bench/bench_io.c $(LIBA)
+	$(CC) $(CPPFLAGS) -Isrc $(CFLAGS) $(PKG_CFLAGS) -o $@ $< $(LIBA) $(LDFLAGS) $(LDLIBS)
+
+bench: $(BIN) $(BUILD)/bench_io
 	@sh tests/bench.sh $(BUILD)
 
 deps:

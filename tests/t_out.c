@@ -161,7 +161,7 @@ tslurp(const char *path, size_t *n)
 }
 
 /* Checks one sixel file: 7-bit DCS ... ST, decodes to w x h, sixel-check
- * (when installed) accepts it.  Returns the decoded colour count. */
+ * (when installed) accepts it.  Returns the distinct colours decoded. */
 static int
 tsixel_check(const char *path, int w, int h)
 {
@@ -189,14 +189,26 @@ tsixel_check(const char *path, int w, int h)
     int ncol = 0, ww = 0, hh = 0;
     sixel_allocator_t *al = NULL;
     sixel_allocator_new(&al, NULL, NULL, NULL, NULL);
-    if (SIXEL_FAILED(sixel_decode_raw(b, (int)n, &px, &ww, &hh, &pal, &ncol, al))) {
-        ncol = 0;
+    int distinct = 0;
+    if (!SIXEL_FAILED(sixel_decode_raw(b, (int)n, &px, &ww, &hh, &pal, &ncol, al))) {
+        /* distinct RGB (3 bytes per register) among the pixels */
+        static unsigned char seen[1 << 24 >> 3];
+        memset(seen, 0, sizeof seen);
+        for (int i = 0; i < ww * hh; i++) {
+            int k = px[i] < ncol ? px[i] : 0;
+            unsigned rgb = (unsigned)pal[3 * k] << 16 | (unsigned)pal[3 * k + 1] << 8 |
+                           pal[3 * k + 2];
+            if (!(seen[rgb >> 3] & (1u << (rgb & 7)))) {
+                seen[rgb >> 3] |= (unsigned char)(1u << (rgb & 7));
+                distinct++;
+            }
+        }
     }
     sixel_allocator_free(al, px);
     sixel_allocator_free(al, pal);
     sixel_allocator_unref(al);
     free(b);
-    return ncol;
+    return distinct;
 }
 
 static void

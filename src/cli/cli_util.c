@@ -231,7 +231,7 @@ cli_img_write(const char *path, const Img *im, double lo, double hi, bool labels
         return cli_fail(&e);
     }
     bool has_letters = im->edge[0][0] && im->edge[1][0] && im->edge[2][0] && im->edge[3][0];
-    if (labels && has_letters && p->w >= 64 && p->h >= 64) {
+    if (labels && has_letters && p->w >= 96 && p->h >= 96) {
         if (p->nc == 1) {
             /* letters are drawn in colour, so they never read as anatomy */
             Pix *rgb = pix_new(p->w, p->h, 3, &e);

@@ -346,7 +346,7 @@ static int
 dcm_seq_skip(DcmParser *p, bool explicit_vr, int depth, Err *e)
 {
     if (depth > DCM_DEPTH_MAX) {
-        return err_set(e, ERR_FORMAT, "%s: sequences are nested deeper than %d levels at byte %zu",
+        return err_set(e, ERR_FORMAT, "%s: sequences are nested more than %d deep at byte %zu",
                        p->path, DCM_DEPTH_MAX, p->pos);
     }
     for (;;) {
@@ -372,7 +372,7 @@ dcm_seq_skip(DcmParser *p, bool explicit_vr, int depth, Err *e)
             p->pos += it.len;
             continue;
         }
-        rc = dcm_item_skip(p, explicit_vr, depth + 1, e);
+        rc = dcm_item_skip(p, explicit_vr, depth, e);
         if (rc) {
             return rc;
         }

@@ -21,7 +21,12 @@
 
 bool mha_probe(const char *path);
 int mha_read(Vol **out, const char *path, int frame, Err *e);
-/* Writes .mha (data inline) or .mhd (+ NAME.raw, or NAME.zraw compressed). */
+/* Writes .mha (data inline) or .mhd (+ NAME.raw, or NAME.zraw compressed),
+ * little endian.  The native type is kept bit-exact, except that MetaImage
+ * has no slope/intercept: a volume with slope != 1 or inter != 0 is written
+ * as MET_FLOAT holding the scaled values.  TransformMatrix is written
+ * column-major (ITK's convention), values with %.17g so doubles round trip.
+ * A single slice gets NDims = 2 when its geometry fits in 2-D. */
 int mha_write(const char *path, const Vol *v, bool compress, Err *e);
 
 #endif
