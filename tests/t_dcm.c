@@ -786,6 +786,10 @@ series_oblique_shuffled(void)
     td_str(&t, 0x0004, 0x1130, "CS", "DIR");
     td_save(&t, td_in(d, "DICOMDIR"));
     t_write_file(td_in(d, "readme.txt"), "slices\n", 7);
+    /* starts like a bare implicit data set, then breaks: not DICOM after all */
+    t_write_file(td_in(d, "junk.bin"),
+                 "\x08\0\x10\0\4\0\0\0abcd"
+                 "\x28\0\x10\0\xff\xff\xff\x7f", 20);
 
     Vol *v = NULL;
     Err e;
@@ -828,7 +832,7 @@ series_uneven_and_rescaled(void)
     static const char *ipp[4] = { "0\\0\\0", "0\\0\\2", "0\\0\\4", "0\\0\\6.5" };
     static const char *inter[4] = { "-1024", "-1000", "0", "-1024" };
     for (int k = 0; k < 4; k++) {
-        char name[8];
+        char name[16];
         snprintf(name, sizeof name, "%d", 3 - k);
         td_slice(&t, "9.9", 2, ipp[k], "1\\0\\0\\0\\1\\0", 1, 10 * k, inter[k]);
         td_save(&t, td_in(d, name));
@@ -859,7 +863,7 @@ series_by_instance(void)
     const char *d = td_dir("noipp");
     static const int inst[3] = { 5, 2, 9 };
     for (int k = 0; k < 3; k++) {
-        char name[8];
+        char name[16];
         snprintf(name, sizeof name, "f%d", k);
         td_slice(&t, "7.7", 2, NULL, NULL, inst[k], 100 * inst[k], "0");
         td_save(&t, td_in(d, name));
@@ -917,6 +921,14 @@ series_errors(void)
     td_save(&t, td_in(d, "o2"));
     T_EQ(dcm_read_series(&v, d, &e), ERR_FORMAT);
     T_CONTAINS(e.msg, "tilted/o2: Image Orientation (Patient) differs");
+
+    d = td_dir("jpeg");
+    td_slice(&t, "1.1", 2, "0\\0\\0", iop, 1, 0, "0");
+    td_save(&t, td_in(d, "ok"));
+    td_meta(&t, "1.2.840.10008.1.2.4.57");
+    td_save(&t, td_in(d, "packed"));
+    T_EQ(dcm_read_series(&v, d, &e), ERR_UNSUPPORTED);
+    T_CONTAINS(e.msg, "jpeg/packed: transfer syntax JPEG Lossless (1.2.840.10008.1.2.4.57)");
 
     d = td_dir("empty");
     t_write_file(td_in(d, "a.txt"), "text", 4);

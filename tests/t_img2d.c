@@ -120,10 +120,10 @@ fat_mri_palette_is_grey_uint8(void)
         sum += d[i];
     }
     T_EQ(sum, 2269360);
-    /* pHYs says 2835 pixels per metre */
-    T_NEAR(v->spacing[0], 1000.0 / 2835.0, 1e-12);
-    T_NEAR(v->ijk_to_ras.m[0][0], -1000.0 / 2835.0, 1e-12);
-    T_NEAR(v->ijk_to_ras.m[1][1], -1000.0 / 2835.0, 1e-12);
+    /* pHYs says 2835 pixels per metre: 72 dpi, an editor's default, not a spacing */
+    T_NEAR(v->spacing[0], 1.0, 0);
+    T_NEAR(v->ijk_to_ras.m[0][0], -1.0, 0);
+    T_NEAR(v->ijk_to_ras.m[1][1], -1.0, 0);
     T_NEAR(v->ijk_to_ras.m[2][2], 1.0, 0);
     T_NEAR(v->ijk_to_ras.m[0][3], 0.0, 0);
     vol_unref(v);
@@ -139,7 +139,7 @@ png_16bit_grey_exact(void)
         rows[2 * i + 1] = (unsigned char)(want[i] & 0xff);
     }
     TPng t = { 3, 2, 16, PNG_COLOR_TYPE_GRAY, rows, NULL, 0, false, 2000 };
-    const char *path = t_tmp("g16.png");
+    const char *path = t_tmp("img2d_g16.png");
     T_CHECK(tpng_write(path, &t));
     Err e;
     Vol *v = NULL;
@@ -168,7 +168,7 @@ png_rgb_to_luminance(void)
         255, 255, 255, 10, 20, 30, 0, 0, 0,
     };
     TPng t = { 3, 2, 8, PNG_COLOR_TYPE_RGB, rgb, NULL, 0, false, 0 };
-    const char *path = t_tmp("rgb.png");
+    const char *path = t_tmp("img2d_rgb.png");
     T_CHECK(tpng_write(path, &t));
     Err e;
     Vol *v = NULL;
@@ -200,7 +200,7 @@ png_rgb_to_luminance(void)
         }
     }
     TPng t2 = { 2, 2, 16, PNG_COLOR_TYPE_RGB_ALPHA, rgba, NULL, 0, true, 0 };
-    path = t_tmp("rgba16.png");
+    path = t_tmp("img2d_rgba16.png");
     T_CHECK(tpng_write(path, &t2));
     T_EQ(img2d_read(&v, path, &e), ERR_OK);
     if (!v) {
@@ -221,7 +221,7 @@ png_low_bit_grey_and_alpha(void)
     /* 1-bit: 10 pixels per row, MSB first; expanded to 0 / 255 */
     static const unsigned char bits[2 * 2] = { 0xA5, 0xC0, 0x00, 0x40 };
     TPng t = { 10, 2, 1, PNG_COLOR_TYPE_GRAY, bits, NULL, 0, false, 0 };
-    const char *path = t_tmp("g1.png");
+    const char *path = t_tmp("img2d_g1.png");
     T_CHECK(tpng_write(path, &t));
     Err e;
     Vol *v = NULL;
@@ -242,7 +242,7 @@ png_low_bit_grey_and_alpha(void)
     /* 2-bit grey: 0..3 -> 0, 85, 170, 255 */
     static const unsigned char b2[1] = { 0x1B };   /* 00 01 10 11 */
     TPng t2 = { 4, 1, 2, PNG_COLOR_TYPE_GRAY, b2, NULL, 0, false, 0 };
-    path = t_tmp("g2.png");
+    path = t_tmp("img2d_g2.png");
     T_CHECK(tpng_write(path, &t2));
     T_EQ(img2d_read(&v, path, &e), ERR_OK);
     if (v) {
@@ -257,7 +257,7 @@ png_low_bit_grey_and_alpha(void)
     /* grey + alpha: the grey value is kept whatever the alpha */
     static const unsigned char ga[3 * 2] = { 10, 255, 200, 0, 77, 128 };
     TPng t3 = { 3, 1, 8, PNG_COLOR_TYPE_GRAY_ALPHA, ga, NULL, 0, false, 0 };
-    path = t_tmp("ga.png");
+    path = t_tmp("img2d_ga.png");
     T_CHECK(tpng_write(path, &t3));
     T_EQ(img2d_read(&v, path, &e), ERR_OK);
     if (v) {
@@ -277,7 +277,7 @@ png_palettes(void)
     static const png_color grey[3] = { { 9, 9, 9 }, { 200, 200, 200 }, { 50, 50, 50 } };
     static const unsigned char idx[4] = { 0, 1, 2, 1 };
     TPng t = { 4, 1, 8, PNG_COLOR_TYPE_PALETTE, idx, grey, 3, false, 0 };
-    const char *path = t_tmp("palgrey.png");
+    const char *path = t_tmp("img2d_palgrey.png");
     T_CHECK(tpng_write(path, &t));
     Err e;
     Vol *v = NULL;
@@ -295,7 +295,7 @@ png_palettes(void)
     static const png_color col[3] = { { 255, 0, 0 }, { 0, 0, 255 }, { 100, 100, 100 } };
     static const unsigned char idx4[2] = { 0x01, 0x20 };   /* 0 1 2 0 */
     TPng t2 = { 4, 1, 4, PNG_COLOR_TYPE_PALETTE, idx4, col, 3, false, 0 };
-    path = t_tmp("palcol.png");
+    path = t_tmp("img2d_palcol.png");
     T_CHECK(tpng_write(path, &t2));
     T_EQ(img2d_read(&v, path, &e), ERR_OK);
     if (v) {
@@ -317,7 +317,7 @@ png_interlaced_grey_matches(void)
         rows[i] = (unsigned char)(i * 7 + 3);
     }
     TPng t = { W, H, 8, PNG_COLOR_TYPE_GRAY, rows, NULL, 0, true, 0 };
-    const char *path = t_tmp("adam7.png");
+    const char *path = t_tmp("img2d_adam7.png");
     T_CHECK(tpng_write(path, &t));
     Err e;
     Vol *v = NULL;
@@ -339,7 +339,7 @@ png_truncated_is_an_error(void)
         rows[i] = (unsigned char)(s >> 16);   /* noise: the IDAT stays big */
     }
     TPng t = { W, H, 8, PNG_COLOR_TYPE_GRAY, rows, NULL, 0, false, 0 };
-    const char *full = t_tmp("full.png");
+    const char *full = t_tmp("img2d_full.png");
     T_CHECK(tpng_write(full, &t));
     FILE *f = fopen(full, "rb");
     unsigned char buf[8192];
@@ -348,7 +348,7 @@ png_truncated_is_an_error(void)
         fclose(f);
     }
     T_CHECK(n > 2000);
-    const char *cut = t_write_file(t_tmp("cut.png"), buf, n / 2);
+    const char *cut = t_write_file(t_tmp("img2d_cut.png"), buf, n / 2);
     Err e;
     Vol *v = NULL;
     T_EQ(img2d_read(&v, cut, &e), ERR_FORMAT);
@@ -356,12 +356,12 @@ png_truncated_is_an_error(void)
     T_CONTAINS(e.msg, "cut.png");
     T_CONTAINS(e.msg, "file ends");
     /* cut inside the header */
-    cut = t_write_file(t_tmp("cut2.png"), buf, 20);
+    cut = t_write_file(t_tmp("img2d_cut2.png"), buf, 20);
     T_EQ(img2d_read(&v, cut, &e), ERR_FORMAT);
     T_CONTAINS(e.msg, "cut2.png");
     /* a flipped byte in the image data: CRC or zlib error, never a crash */
     buf[n / 2] ^= 0x5a;
-    cut = t_write_file(t_tmp("flip.png"), buf, n);
+    cut = t_write_file(t_tmp("img2d_flip.png"), buf, n);
     T_CHECK(img2d_read(&v, cut, &e) != ERR_OK);
     T_CONTAINS(e.msg, "flip.png");
 }
@@ -405,7 +405,9 @@ tpng_claim(const char *name, unsigned w, unsigned h)
     compress(z, &zn, raw, sizeof raw);
     tpng_chunk(&p, "IDAT", z, (unsigned)zn);
     tpng_chunk(&p, "IEND", NULL, 0);
-    return t_write_file(t_tmp(name), buf, (size_t)(p - buf));
+    char nm[64];
+    snprintf(nm, sizeof nm, "img2d_%s", name);
+    return t_write_file(t_tmp(nm), buf, (size_t)(p - buf));
 }
 
 static void
@@ -442,16 +444,16 @@ not_an_image(void)
     Err e;
     Vol *v = NULL;
     const char *txt = "this is not a picture at all\n";
-    const char *path = t_write_file(t_tmp("fake.png"), txt, strlen(txt));
+    const char *path = t_write_file(t_tmp("img2d_fake.png"), txt, strlen(txt));
     T_CHECK(!img2d_probe(path));
     T_EQ(img2d_read(&v, path, &e), ERR_FORMAT);
     T_CONTAINS(e.msg, "fake.png: not a PNG file");
-    path = t_write_file(t_tmp("fake.bin"), txt, strlen(txt));
+    path = t_write_file(t_tmp("img2d_fake.bin"), txt, strlen(txt));
     T_EQ(img2d_read(&v, path, &e), ERR_FORMAT);
     T_CONTAINS(e.msg, "fake.bin: neither a PNG nor a PGM");
-    T_EQ(img2d_read(&v, t_tmp("missing.png"), &e), ERR_IO);
+    T_EQ(img2d_read(&v, t_tmp("img2d_missing.png"), &e), ERR_IO);
     T_CONTAINS(e.msg, "missing.png");
-    path = t_write_file(t_tmp("empty.png"), "", 0);
+    path = t_write_file(t_tmp("img2d_empty.png"), "", 0);
     T_EQ(img2d_read(&v, path, &e), ERR_FORMAT);
     T_CHECK(v == NULL);
 }
@@ -465,7 +467,7 @@ pgm_p5_8_and_16_bit(void)
     memcpy(buf, hdr8, n);
     static const unsigned char px8[6] = { 0, 1, 127, 128, 254, 255 };
     memcpy(buf + n, px8, 6);
-    const char *path = t_write_file(t_tmp("a.pgm"), buf, n + 6);
+    const char *path = t_write_file(t_tmp("img2d_a.pgm"), buf, n + 6);
     T_CHECK(img2d_probe(path));
     Err e;
     Vol *v = NULL;
@@ -491,7 +493,7 @@ pgm_p5_8_and_16_bit(void)
         buf[n + 2 * (size_t)i] = (unsigned char)(want[i] >> 8);
         buf[n + 2 * (size_t)i + 1] = (unsigned char)(want[i] & 0xff);
     }
-    path = t_write_file(t_tmp("b.pgm"), buf, n + 8);
+    path = t_write_file(t_tmp("img2d_b.pgm"), buf, n + 8);
     T_EQ(img2d_read(&v, path, &e), ERR_OK);
     if (v) {
         T_EQ(v->type, VOL_U16);
@@ -501,20 +503,20 @@ pgm_p5_8_and_16_bit(void)
         vol_unref(v);
     }
     /* truncated data */
-    path = t_write_file(t_tmp("c.pgm"), buf, n + 5);
+    path = t_write_file(t_tmp("img2d_c.pgm"), buf, n + 5);
     T_EQ(img2d_read(&v, path, &e), ERR_FORMAT);
     T_CONTAINS(e.msg, "c.pgm: pixel data ends after 5 of 8 bytes");
     /* bad maxval */
     static const char bad[] = "P5 2 2 70000\n1234";
-    path = t_write_file(t_tmp("d.pgm"), bad, strlen(bad));
+    path = t_write_file(t_tmp("img2d_d.pgm"), bad, strlen(bad));
     T_EQ(img2d_read(&v, path, &e), ERR_FORMAT);
     T_CONTAINS(e.msg, "d.pgm: maxval is 70000");
     static const char nodim[] = "P5\n# only a comment";
-    path = t_write_file(t_tmp("e.pgm"), nodim, strlen(nodim));
+    path = t_write_file(t_tmp("img2d_e.pgm"), nodim, strlen(nodim));
     T_EQ(img2d_read(&v, path, &e), ERR_FORMAT);
     T_CONTAINS(e.msg, "e.pgm: file ends before the width");
     static const char huge[] = "P5 100000 3 255\n";
-    path = t_write_file(t_tmp("f.pgm"), huge, strlen(huge));
+    path = t_write_file(t_tmp("img2d_f.pgm"), huge, strlen(huge));
     T_EQ(img2d_read(&v, path, &e), ERR_RANGE);
     T_CONTAINS(e.msg, "f.pgm");
 }
@@ -523,7 +525,7 @@ static void
 pgm_p2_ascii(void)
 {
     static const char txt[] = "P2\n# ascii\n3 2\n300\n0 50 300\n  7\n8 # c\n 9\n";
-    const char *path = t_write_file(t_tmp("p2.pgm"), txt, strlen(txt));
+    const char *path = t_write_file(t_tmp("img2d_p2.pgm"), txt, strlen(txt));
     Err e;
     Vol *v = NULL;
     T_EQ(img2d_read(&v, path, &e), ERR_OK);
@@ -536,7 +538,7 @@ pgm_p2_ascii(void)
         vol_unref(v);
     }
     static const char small[] = "P2 2 1 15 3 15";
-    path = t_write_file(t_tmp("p2b.pgm"), small, strlen(small));
+    path = t_write_file(t_tmp("img2d_p2b.pgm"), small, strlen(small));
     T_EQ(img2d_read(&v, path, &e), ERR_OK);
     if (v) {
         T_EQ(v->type, VOL_U8);
@@ -545,15 +547,15 @@ pgm_p2_ascii(void)
         vol_unref(v);
     }
     static const char cut[] = "P2 3 2 255\n1 2 3 4";
-    path = t_write_file(t_tmp("p2c.pgm"), cut, strlen(cut));
+    path = t_write_file(t_tmp("img2d_p2c.pgm"), cut, strlen(cut));
     T_EQ(img2d_read(&v, path, &e), ERR_FORMAT);
     T_CONTAINS(e.msg, "p2c.pgm: pixel data ends after 4 of 6 samples");
     static const char over[] = "P2 2 1 10 3 11\n";
-    path = t_write_file(t_tmp("p2d.pgm"), over, strlen(over));
+    path = t_write_file(t_tmp("img2d_p2d.pgm"), over, strlen(over));
     T_EQ(img2d_read(&v, path, &e), ERR_FORMAT);
     T_CONTAINS(e.msg, "p2d.pgm: sample 2 is 11, above maxval 10");
     static const char junk[] = "P2 2 1 10 3 x\n";
-    path = t_write_file(t_tmp("p2e.pgm"), junk, strlen(junk));
+    path = t_write_file(t_tmp("img2d_p2e.pgm"), junk, strlen(junk));
     T_EQ(img2d_read(&v, path, &e), ERR_FORMAT);
     T_CONTAINS(e.msg, "p2e.pgm");
 }
@@ -577,7 +579,7 @@ natural_order(void)
 static void
 stack_of_three_in_natural_order(void)
 {
-    const char *dir = t_tmp("stack");
+    const char *dir = t_tmp("img2d_stack");
     T_EQ(mkdir(dir, 0755), 0);
     char p[600];
     /* written in an order that is neither natural nor alphabetical */
@@ -630,7 +632,7 @@ stack_of_three_in_natural_order(void)
 static void
 stack_mixed_sizes_names_the_file(void)
 {
-    const char *dir = t_tmp("mixed");
+    const char *dir = t_tmp("img2d_mixed");
     T_EQ(mkdir(dir, 0755), 0);
     char p[600];
     snprintf(p, sizeof p, "%s/s1.png", dir);
@@ -647,7 +649,7 @@ stack_mixed_sizes_names_the_file(void)
     T_CONTAINS(e.msg, "s2.png: slice is 5x3 uint8");
     T_CONTAINS(e.msg, "s1.png is 4x3 uint8");
 
-    const char *empty = t_tmp("emptydir");
+    const char *empty = t_tmp("img2d_emptydir");
     T_EQ(mkdir(empty, 0755), 0);
     paths[0] = empty;
     T_EQ(img2d_stack_read(&v, paths, 1, 1, &e), ERR_FORMAT);

@@ -43,7 +43,7 @@ png_round_trip(int nc)
     if (!p) {
         return;
     }
-    const char *path = t_tmp(nc == 1 ? "rt_grey.png" : "rt_rgb.png");
+    const char *path = t_tmp(nc == 1 ? "out_rt_grey.png" : "out_rt_rgb.png");
     const char *cmd = "anamica --view scan.nii.gz --png out.png --window 40,400";
     Err e;
     T_EQ(out_png_write(path, p, cmd, &e), ERR_OK);
@@ -100,7 +100,7 @@ png_no_cmdline_no_comment(void)
     if (!p) {
         return;
     }
-    const char *path = t_tmp("nocomment.png");
+    const char *path = t_tmp("out_nocomment.png");
     Err e;
     T_EQ(out_png_write(path, p, NULL, &e), ERR_OK);
     char buf[64];
@@ -121,7 +121,7 @@ png_write_missing_folder_fails_clean(void)
     if (!p) {
         return;
     }
-    const char *dir = t_tmp("no_such_folder");
+    const char *dir = t_tmp("out_no_such_folder");
     char path[600];
     snprintf(path, sizeof path, "%s/x.png", dir);
     Err e;
@@ -132,7 +132,7 @@ png_write_missing_folder_fails_clean(void)
     Pix *q = NULL;
     T_EQ(out_png_read_pix(&q, path, &e), ERR_IO);
     T_CHECK(q == NULL);
-    const char *fake = t_write_file(t_tmp("fake_out.png"), "GIF89a......", 12);
+    const char *fake = t_write_file(t_tmp("out_fake_out.png"), "GIF89a......", 12);
     T_EQ(out_png_read_pix(&q, fake, &e), ERR_FORMAT);
     T_CONTAINS(e.msg, "fake_out.png: not a PNG file");
     pix_free(p);
@@ -231,7 +231,7 @@ sixel_grey_97x61(void)
     if (!p) {
         return;
     }
-    const char *path = t_tmp("grey.six");
+    const char *path = t_tmp("out_grey.six");
     Err e;
     T_EQ(out_sixel_write_path(path, p, 0, &e), ERR_OK);
     tsixel_check(path, 97, 61);
@@ -246,18 +246,18 @@ sixel_rgb_97x61(void)
     if (!p) {
         return;
     }
-    const char *path = t_tmp("rgb.six");
+    const char *path = t_tmp("out_rgb.six");
     Err e;
     T_EQ(out_sixel_write_path(path, p, 16, &e), ERR_OK);
     int ncol = tsixel_check(path, 97, 61);
     T_CHECK(ncol >= 2 && ncol <= 16);
     /* default palette size; the FILE * entry point */
-    FILE *f = fopen(t_tmp("rgb256.six"), "wb");
+    FILE *f = fopen(t_tmp("out_rgb256.six"), "wb");
     T_CHECK(f != NULL);
     if (f) {
         T_EQ(out_sixel_write(f, p, -1, &e), ERR_OK);
         fclose(f);
-        ncol = tsixel_check(t_tmp("rgb256.six"), 97, 61);
+        ncol = tsixel_check(t_tmp("out_rgb256.six"), 97, 61);
         T_CHECK(ncol > 16 && ncol <= 256);
     }
     pix_free(p);
@@ -278,7 +278,7 @@ sixel_grey_keeps_101_levels(void)
             p->data[y * 256 + x] = (uint8_t)x;
         }
     }
-    const char *path = t_tmp("ramp.six");
+    const char *path = t_tmp("out_ramp.six");
     T_EQ(out_sixel_write_path(path, p, 0, &e), ERR_OK);
     /* sixel colours are percentages: 101 distinct greys at most */
     T_EQ(tsixel_check(path, 256, 6), 101);
@@ -297,7 +297,7 @@ sixel_errors(void)
         return;
     }
     char path[600];
-    snprintf(path, sizeof path, "%s/x.six", t_tmp("no_such_folder"));
+    snprintf(path, sizeof path, "%s/x.six", t_tmp("out_no_such_folder"));
     T_EQ(out_sixel_write_path(path, p, 0, &e), ERR_IO);
     T_CHECK(access(path, F_OK) != 0);
     pix_free(p);

@@ -64,7 +64,7 @@ typedef struct Vol {
     _Atomic(float *) fview;  /* lazily made float values; may alias data */
     int n_frames;            /* frames (4th dimension) in the file; 1 for 3-D */
     int frame;               /* which frame this volume holds */
-    char format[48];         /* e.g. "NIfTI-1 (gzip)", "DICOM series (5 files)" */
+    char format[64];         /* e.g. "NIfTI-1 (gzip)", "DICOM series (5 files)" */
     char descrip[81];        /* free text from the header, may be empty */
 } Vol;
 

@@ -510,12 +510,20 @@ dcm_dir_scan(const char *dir, DcmList *l, size_t *other, Err *e)
         char *buf;
         size_t len;
         DcmInfo in;
+        bool bare_junk = false;
         rc = rfile_slurp(path, DCM_FILE_MAX, &buf, &len, e);
         if (!rc) {
             rc = dcm_parse((const uint8_t *)buf, len, path, &in, e);
+            /* Only a file with the DICM magic is surely DICOM; one that
+             * merely starts like a bare data set and fails is skipped. */
+            if (rc && !(len >= 132 && memcmp(buf + 128, "DICM", 4) == 0)) {
+                rc = ERR_OK;
+                bare_junk = true;
+                err_clear(e);
+            }
             alloc_free(buf);
         }
-        if (rc) {
+        if (rc || bare_junk) {
             alloc_free(path);
         } else if (!in.has_pixels) {
             (*other)++;

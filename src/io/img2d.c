@@ -7,6 +7,7 @@
 #include <setjmp.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <math.h>
 #include <string.h>
 #include <zlib.h>
 
@@ -130,6 +131,22 @@ img2d_png_row(Img2dPng *c, const unsigned char *row, uint32_t y, int channels, b
 
 /* The only function that calls setjmp: every libpng call that can fail
  * runs below it.  Results and allocations are kept in c. */
+
+/* Image editors stamp 72 or 96 dpi (and printers 150, 300) into pHYs as a
+ * default; such a value says nothing about the patient, and read as mm it
+ * would shrink an abdomen to 9 cm.  Only other values are taken as spacing. */
+static bool
+img2d_screen_dpi(png_uint_32 ppm)
+{
+    static const double dpi[] = { 72, 96, 150, 300, 600 };
+    for (size_t i = 0; i < sizeof dpi / sizeof dpi[0]; i++) {
+        if (fabs(ppm - dpi[i] / 0.0254) < 1.0) {
+            return true;
+        }
+    }
+    return false;
+}
+
 static int
 img2d_png_decode(Img2dPng *c)
 {
@@ -209,7 +226,7 @@ img2d_png_decode(Img2dPng *c)
     png_uint_32 rx = 0, ry = 0;
     int unit = 0;
     if (png_get_pHYs(c->png, c->info, &rx, &ry, &unit) && unit == PNG_RESOLUTION_METER &&
-        rx > 0 && ry > 0) {
+        rx > 0 && ry > 0 && !img2d_screen_dpi(rx) && !img2d_screen_dpi(ry)) {
         sx = 1000.0 / rx;
         sy = 1000.0 / ry;
     }
@@ -713,7 +730,7 @@ img2d_stack_read(Vol **out, const char *const *paths, int n, double slice_mm, Er
         Mat4 m = first->ijk_to_ras;
         m.m[2][2] = slice_mm;   /* +k toward Superior */
         vol_geometry_set(v, &m, VOL_XFORM_NONE);
-        snprintf(v->format, sizeof v->format, "%s stack (%d files)", first->format, l.n);
+        snprintf(v->format, sizeof v->format, "%.40s stack (%d files)", first->format, l.n);
         *out = v;
     } else {
         vol_unref(v);

@@ -12,6 +12,18 @@
 
 #include "../core/alloc.h"
 
+/* zlib's message without its "<fd:3>: " prefix, which means nothing to users. */
+static const char *
+rfile_zmsg(gzFile gz, int *zerr)
+{
+    const char *m = gzerror(gz, zerr);
+    if (m && m[0] == '<') {
+        const char *c = strstr(m, ">: ");
+        m = c ? c + 3 : m;
+    }
+    return m && *m ? m : "unknown error";
+}
+
 int
 rfile_open(RFile *f, const char *path, Err *e)
 {
@@ -59,16 +71,16 @@ rfile_read_some(RFile *f, void *buf, size_t n, size_t *got, Err *e)
         int r = gzread((gzFile)f->gz, p + total, chunk);
         if (r < 0) {
             int zerr;
-            const char *msg = gzerror((gzFile)f->gz, &zerr);
-            return err_set(e, ERR_FORMAT, "%s: corrupt gzip data after %llu bytes: %s", f->path,
-                           (unsigned long long)(f->pos + total), msg ? msg : "unknown error");
+            const char *msg = rfile_zmsg((gzFile)f->gz, &zerr);
+            return err_set(e, ERR_FORMAT, "%s: corrupt gzip data (%s) after %llu bytes", f->path,
+                           msg, (unsigned long long)(f->pos + total));
         }
         if (r == 0) {
             int zerr;
-            const char *msg = gzerror((gzFile)f->gz, &zerr);
+            const char *msg = rfile_zmsg((gzFile)f->gz, &zerr);
             if (zerr != Z_OK && zerr != Z_BUF_ERROR) {
-                return err_set(e, ERR_FORMAT, "%s: corrupt gzip data after %llu bytes: %s",
-                               f->path, (unsigned long long)(f->pos + total), msg);
+                return err_set(e, ERR_FORMAT, "%s: corrupt gzip data (%s) after %llu bytes",
+                               f->path, msg, (unsigned long long)(f->pos + total));
             }
             if (zerr == Z_BUF_ERROR && f->compressed) {
                 return err_set(e, ERR_FORMAT, "%s: gzip stream is truncated after %llu bytes",
