@@ -285,6 +285,37 @@ sixel_grey_keeps_101_levels(void)
     pix_free(p);
 }
 
+/* A grey image with yellow letters on it (what slice writes) keeps its
+ * greys: the marks get registers of their own instead of median cut. */
+static void
+sixel_grey_with_marks_keeps_greys(void)
+{
+    Err e;
+    Pix *p = pix_new(256, 8, 3, &e);
+    T_CHECK(p != NULL);
+    if (!p) {
+        return;
+    }
+    for (int y = 0; y < 8; y++) {
+        for (int x = 0; x < 256; x++) {
+            uint8_t *d = p->data + 3 * (y * 256 + x);
+            d[0] = d[1] = d[2] = (uint8_t)x;
+            if (y == 0 && x < 10) {
+                d[0] = 255;
+                d[1] = 220;
+                d[2] = 0;
+            }
+        }
+    }
+    const char *path = t_tmp("out_marks.six");
+    T_EQ(out_sixel_write_path(path, p, 256, &e), ERR_OK);
+    /* 101 greys (the most sixel holds) plus the yellow, give or take
+     * the greys that the yellow pixels cover */
+    int n = tsixel_check(path, 256, 8);
+    T_CHECK(n >= 100 && n <= 102);
+    pix_free(p);
+}
+
 static void
 sixel_errors(void)
 {
@@ -314,5 +345,6 @@ t_out(void)
     T_RUN(sixel_grey_97x61);
     T_RUN(sixel_rgb_97x61);
     T_RUN(sixel_grey_keeps_101_levels);
+    T_RUN(sixel_grey_with_marks_keeps_greys);
     T_RUN(sixel_errors);
 }

@@ -39,6 +39,56 @@ out_sixel_status(SIXELSTATUS st, const char *what, Err *e)
     return err_set(e, code, "sixel: %s: %s", what, sixel_helper_format_error(st));
 }
 
+/* A grey image with a few coloured marks (orientation letters, overlays) as
+ * palette indices: the marks' colours first, then evenly spaced greys.
+ * Why: median cut over such an image spends its registers on the marks and
+ * leaves some 30 greys for the anatomy; this keeps up to 101 (all that
+ * sixel's percent colours can hold).  Returns the palette size, or 0 when
+ * the image has more than 16 non-grey colours (then median cut is right). */
+static int
+out_sixel_grey_marks(const Pix *p, int n_colors, unsigned char *idx, unsigned char pal[768])
+{
+    int n_marks = 0;
+    size_t n = (size_t)p->w * (size_t)p->h;
+    for (size_t i = 0; i < n; i++) {
+        const unsigned char *c = p->data + 3 * i;
+        if (c[0] == c[1] && c[1] == c[2]) {
+            continue;
+        }
+        int k = 0;
+        while (k < n_marks && memcmp(pal + 3 * k, c, 3) != 0) {
+            k++;
+        }
+        if (k == n_marks) {
+            if (n_marks == 16) {
+                return 0;
+            }
+            memcpy(pal + 3 * n_marks++, c, 3);
+        }
+    }
+    int n_grey = n_colors - n_marks;
+    n_grey = n_grey > 101 ? 101 : n_grey;
+    if (n_grey < 16) {
+        return 0;
+    }
+    for (int g = 0; g < n_grey; g++) {
+        memset(pal + 3 * (n_marks + g), (int)((g * 255 + (n_grey - 1) / 2) / (n_grey - 1)), 3);
+    }
+    for (size_t i = 0; i < n; i++) {
+        const unsigned char *c = p->data + 3 * i;
+        if (c[0] == c[1] && c[1] == c[2]) {
+            idx[i] = (unsigned char)(n_marks + (c[0] * (n_grey - 1) + 127) / 255);
+        } else {
+            int k = 0;
+            while (memcmp(pal + 3 * k, c, 3) != 0) {
+                k++;
+            }
+            idx[i] = (unsigned char)k;
+        }
+    }
+    return n_marks + n_grey;
+}
+
 int
 out_sixel_write(FILE *fp, const Pix *p, int n_colors, Err *e)
 {
@@ -60,6 +110,8 @@ out_sixel_write(FILE *fp, const Pix *p, int n_colors, Err *e)
     memcpy(px, p->data, bytes);
 
     OutSixelSink sink = { fp, false, 0 };
+    unsigned char pal[768];
+    int n_pal = 0;
     sixel_output_t *out = NULL;
     sixel_dither_t *dither = NULL;
     int rc = ERR_OK;
@@ -75,6 +127,15 @@ out_sixel_write(FILE *fp, const Pix *p, int n_colors, Err *e)
                 rc = err_set(e, ERR_NOMEM, "sixel: cannot make the grey palette");
             } else {
                 sixel_dither_set_pixelformat(dither, SIXEL_PIXELFORMAT_G8);
+            }
+        } else if ((n_pal = out_sixel_grey_marks(p, n_colors, px, pal)) > 0) {
+            st = sixel_dither_new(&dither, n_pal, NULL);
+            if (SIXEL_FAILED(st)) {
+                rc = out_sixel_status(st, "cannot make a palette", e);
+            } else {
+                sixel_dither_set_palette(dither, pal);
+                sixel_dither_set_pixelformat(dither, SIXEL_PIXELFORMAT_PAL8);
+                sixel_dither_set_diffusion_type(dither, SIXEL_DIFFUSE_NONE);
             }
         } else {
             st = sixel_dither_new(&dither, n_colors, NULL);
