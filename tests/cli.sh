@@ -156,6 +156,19 @@ expect 0 "$A" info "$T/s64.nii" --raw 10,10,10 --type int16 --skip 352 --spacing
 has "$T/out" '"spacing": \[2, 2, 2\]'
 expect 1 "$A" info "$T/s64.nii" --raw 100,100,100 --type int16
 has "$T/err" "s64.nii"
+# every scan in the developers' data set, when it is here
+D=../shared/data
+if [ -d "$D" ]; then
+    for f in "$D"/*; do
+        case "$f" in *README.md|*SHA256SUMS) continue ;; esac
+        expect 0 "$A" info "$f"
+        for ax in axial coronal sagittal; do
+            expect 0 "$A" slice "$f" --axis $ax -o "$T/d.png"
+        done
+    done
+else
+    echo "SKIP cli: $D not available"
+fi
 ls "$T" | grep -q tmp && bad "temporary files left behind: $(ls "$T" | grep tmp)" || ok
 
 echo "$pass passed, $fail failed"

@@ -70,10 +70,9 @@ oslice_extract(Img **out, Vol *v, OsliceAxis a, long index, OsliceConv conv, Err
         return err_set(e, ERR_RANGE, "%s slice %ld is out of range: the volume has %ld "
                        "(0..%ld)", oslice_names[a], index, n, n - 1);
     }
-    const float *f = vol_values(v, e);
-    if (!f) {
-        return ERR_NOMEM;
-    }
+    /* One slice needs no float copy of the whole volume: use the shared
+     * view when some kernel already made it, else convert just these samples. */
+    const float *f = atomic_load(&v->fview);
     int w = (int)v->dim[ax], h = (int)v->dim[ay];
     Img *im = img_new(w, h, 1, e);
     if (!im) {
@@ -88,7 +87,8 @@ oslice_extract(Img **out, Vol *v, OsliceAxis a, long index, OsliceConv conv, Err
         float *row = im->data + (size_t)y * (size_t)w;
         for (int x = 0; x < w; x++) {
             size_t ix = (size_t)(flip_x ? w - 1 - x : x);
-            row[x] = f[base + iy * stride[ay] + ix * stride[ax]];
+            size_t i = base + iy * stride[ay] + ix * stride[ax];
+            row[x] = f ? f[i] : (float)vol_value_at(v, i);
         }
     }
     im->spacing[0] = v->spacing[ax];

@@ -6,14 +6,26 @@
 
 enum { PCTL_BINS = 4096 };
 
+/* Samples come either from floats or from a volume's native samples. */
+typedef struct PctlSrc {
+    const float *f;
+    const Vol *v;
+} PctlSrc;
+
+static inline double
+pctl_at(const PctlSrc *s, size_t i)
+{
+    return s->f ? s->f[i] : vol_value_at(s->v, i);
+}
+
 static int
-pctl_values(const float *f, size_t n, size_t stride, double p_lo, double p_hi, double *lo,
+pctl_values(const PctlSrc *src, size_t n, size_t stride, double p_lo, double p_hi, double *lo,
             double *hi, Err *e)
 {
     double a = INFINITY, b = -INFINITY;
     size_t cnt = 0;
     for (size_t i = 0; i < n; i += stride) {
-        double x = f[i];
+        double x = pctl_at(src, i);
         if (isfinite(x)) {
             a = x < a ? x : a;
             b = x > b ? x : b;
@@ -34,7 +46,7 @@ pctl_values(const float *f, size_t n, size_t stride, double p_lo, double p_hi, d
     }
     double scale = PCTL_BINS / (b - a);
     for (size_t i = 0; i < n; i += stride) {
-        double x = f[i];
+        double x = pctl_at(src, i);
         if (isfinite(x)) {
             long k = (long)((x - a) * scale);
             bins[k >= PCTL_BINS ? PCTL_BINS - 1 : k]++;
@@ -61,16 +73,20 @@ pctl_values(const float *f, size_t n, size_t stride, double p_lo, double p_hi, d
 int
 pctl_vol(Vol *v, double p_lo, double p_hi, double *lo, double *hi, Err *e)
 {
-    const float *f = vol_values(v, e);
-    if (!f) {
-        return ERR_NOMEM;
+    /* A display window needs no more than a few million samples; an odd
+     * stride does not beat with the (usually even) row length. */
+    size_t n = vol_count(v), stride = 1;
+    while (n / stride > (4u << 20)) {
+        stride = stride * 2 + 1;
     }
-    return pctl_values(f, vol_count(v), 1, p_lo, p_hi, lo, hi, e);
+    PctlSrc src = { atomic_load(&v->fview), v };
+    return pctl_values(&src, n, stride, p_lo, p_hi, lo, hi, e);
 }
 
 int
 pctl_img(const Img *im, double p_lo, double p_hi, double *lo, double *hi, Err *e)
 {
     size_t n = (size_t)im->w * (size_t)im->h * (size_t)im->nc;
-    return pctl_values(im->data, n, 1, p_lo, p_hi, lo, hi, e);
+    PctlSrc src = { im->data, NULL };
+    return pctl_values(&src, n, 1, p_lo, p_hi, lo, hi, e);
 }

@@ -2,7 +2,9 @@
  *
  * Layer: alg.  A 4096-bin histogram between min and max, refined by linear
  * interpolation inside the bin: exact to 1/4096 of the range, one pass.
- * NaN samples are skipped.
+ * NaN samples are skipped.  Volumes are read in their native type (no
+ * float copy) and, above 4 Mi voxels, on an odd stride: a display window
+ * does not need every voxel.
  */
 #ifndef ANAMICA_PCTL_H
 #define ANAMICA_PCTL_H
