@@ -25,3 +25,17 @@ while read -r name input ms; do
         [ -n "$why" ] && echo "  ($why)"
     fi
 done < "$B/bench-anamica.txt"
+# memory: a 512x512x400 int16 CT loaded and sliced must stay under 1 GiB
+if [ -x /usr/bin/time ]; then
+    head -c 209715200 /dev/urandom > "$B/big.raw"
+    for cmd in info slice; do
+        extra=""
+        [ $cmd = slice ] && extra="-o $B/big.png"
+        kb=$( { /usr/bin/time -f "%M" "$B/anamica" $cmd "$B/big.raw" --raw 512,512,400 --type int16 $extra >/dev/null; } 2>&1 | tail -n 1)
+        printf '%-16s %-28s %7s %12s %22s %7s\n' "peak-MiB-$cmd" "raw 512x512x400 int16" 1 "$((kb / 1024))" "budget=1024" \
+            "$(awk -v a="$kb" 'BEGIN { printf "%.2f", a / 1024 / 1024 }')"
+    done
+    rm -f "$B/big.raw" "$B/big.png"
+else
+    echo "peak-MiB: skipped, /usr/bin/time not installed (Debian package time)"
+fi
