@@ -497,6 +497,32 @@ npy_dims(const NpyHdr *h, int64_t d[3], const char *label, Err *e)
 
 /* ---- one .npy stream -------------------------------------------------------- */
 
+/* A copy of v with its axis order reversed: c(x, y, z) = v(z, y, x) for
+ * 3-D, c(x, y) = v(y, x) for 2-D (nz == 1). */
+static Vol *
+npy_axes_reverse(const Vol *v, const char *label, Err *e)
+{
+    bool two_d = v->dim[2] == 1;
+    size_t nd[3] = { two_d ? v->dim[1] : v->dim[2], two_d ? v->dim[0] : v->dim[1],
+                     two_d ? 1 : v->dim[0] };
+    Vol *c = vol_new(v->type, nd, label, e);
+    if (!c) {
+        return NULL;
+    }
+    size_t es = vol_type_size(v->type);
+    const unsigned char *src = v->data;
+    unsigned char *dst = c->data;
+    for (size_t z = 0; z < nd[2]; z++) {
+        for (size_t y = 0; y < nd[1]; y++) {
+            for (size_t x = 0; x < nd[0]; x++) {
+                size_t from = two_d ? vol_index(v, y, x, 0) : vol_index(v, z, y, x);
+                memcpy(dst + es * vol_index(c, x, y, z), src + es * from, es);
+            }
+        }
+    }
+    return c;
+}
+
 static int
 npy_parse(NpySrc *s, const char *label, const char *fmt, Vol **out, Err *e)
 {
@@ -595,6 +621,16 @@ npy_parse(NpySrc *s, const char *label, const char *fmt, Vol **out, Err *e)
     }
     if (swap) {
         bswap_array(v->data, vol_count(v), vol_type_size(t));
+    }
+    if (h.fortran && (v->dim[1] > 1 || v->dim[2] > 1)) {
+        /* Show what numpy shows: the last logical axis is x in either order,
+         * so a Fortran array's axes are reversed (a transpose). */
+        Vol *c = npy_axes_reverse(v, label, e);
+        vol_unref(v);
+        if (!c) {
+            return ERR_NOMEM;
+        }
+        v = c;
     }
     Mat4 m;
     mat4_identity(&m);

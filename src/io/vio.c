@@ -9,6 +9,7 @@
 #include "img2d.h"
 #include "mha.h"
 #include "nii.h"
+#include "npy.h"
 #include "rfile.h"
 
 static bool
@@ -62,11 +63,14 @@ vio_read(Vol **out, const char *path, const VioOpts *o, Err *e)
     if (dcm_probe(path)) {
         return dcm_read_file(out, path, e);
     }
+    if (npy_probe(path)) {
+        return npy_read(out, path, NULL, e);
+    }
     if (img2d_probe(path)) {
         return img2d_read(out, path, e);
     }
     return err_set(e, ERR_UNSUPPORTED, "%s: unknown file format (anamica reads NIfTI, MetaImage, "
-                   "DICOM, PNG and PGM; for headerless data give --raw DIMS)", path);
+                   "DICOM, PNG, PGM and NumPy; for headerless data give --raw DIMS)", path);
 }
 
 int
