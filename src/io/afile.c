@@ -31,7 +31,11 @@ afile_open(AFile *af, const char *path, bool gzip, Err *e)
             return err_set(e, ERR_IO, "%s: cannot create a file in its folder: %s", path,
                            strerror(er));
         }
-        fchmod(fd, 0644 & ~(mode_t)0); /* mkstemp makes 0600; outputs are ordinary files */
+        /* mkstemp makes 0600; an output is an ordinary file, so give it the
+         * mode open() would have: 0666 less the umask */
+        mode_t um = umask(0);
+        umask(um);
+        fchmod(fd, 0666 & ~um);
     }
     if (gzip) {
         af->gz = gzdopen(fd, "wb6");
