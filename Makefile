@@ -71,6 +71,15 @@ $(BUILD)/tests/groups.inc: $(TEST_SRC) Makefile
 	@mkdir -p $(dir $@)
 	@printf '%s\n' $(foreach g,$(TEST_GROUPS),'T_GROUP($(g))') > $@.tmp && mv $@.tmp $@
 
+# The command table comes from the CLI_COMMAND(name, "summary") lines.
+$(BUILD)/cli/cli_cmds.inc: $(CLI_SRC) Makefile
+	@mkdir -p $(dir $@)
+	@sed -n 's/^CLI_COMMAND(\([a-z_0-9]*\), *\(".*"\))$$/CLI_CMD(\1, \2)/p' \
+	    $(filter src/cli/cmd_%.c,$(CLI_SRC)) > $@.tmp && mv $@.tmp $@
+
+$(BUILD)/src/cli/main.o: $(BUILD)/cli/cli_cmds.inc
+$(BUILD)/src/cli/main.o: CPPFLAGS += -I$(BUILD)/cli
+
 $(BUILD)/tests/main.o: $(BUILD)/tests/groups.inc
 $(BUILD)/tests/%.o: CPPFLAGS += -I$(BUILD)/tests -Isrc
 

@@ -17,6 +17,14 @@
 
 enum { CLI_OK = 0, CLI_ERROR = 1, CLI_USAGE = 2 };
 
+/* Defines a subcommand: `CLI_COMMAND(info, "one-line summary") { ... }` in
+ * src/cli/cmd_info.c.  The Makefile collects these lines into the command
+ * table (build/.../cli_cmds.inc), so adding a command edits no shared file.
+ * The summary must be a plain string literal on the same line. */
+#define CLI_COMMAND(name, summary)                                              \
+    int cmd_##name(int argc, char **argv);                                      \
+    int cmd_##name(int argc, char **argv)
+
 typedef struct CliCmd {
     const char *name;
     int (*run)(int argc, char **argv);
@@ -53,6 +61,20 @@ bool cli_input_opt(CliInput *in, char **argv, int argc, int *i);
 /* Loads the input(s); on error prints and returns non-zero (an exit status). */
 int cli_input_load(const CliInput *in, Vol **out);
 extern const char *const cli_input_help;
+
+/* A 2-D input: an image file (PNG, PGM, a one-slice DICOM or volume), or
+ * a volume with --axis A --index N picking an orthogonal slice (default:
+ * axial, the middle slice), as float values with spacing and position. */
+typedef struct CliImgIn {
+    CliInput in;
+    const char *axis, *index;
+    bool neurological;
+} CliImgIn;
+
+bool cli_img_opt(CliImgIn *in, char **argv, int argc, int *i);
+/* On error prints and returns the exit status. */
+int cli_img_load(const CliImgIn *in, Img **out);
+extern const char *const cli_img_help;
 
 /* Numbers. */
 bool cli_parse_double(const char *s, double *out);

@@ -3,10 +3,7 @@
 
 #include "cli.h"
 
-int cmd_convert(int argc, char **argv);
-
-int
-cmd_convert(int argc, char **argv)
+CLI_COMMAND(convert, "convert between volume formats (NIfTI, MetaImage)")
 {
     CliInput in;
     memset(&in, 0, sizeof in);

@@ -18,8 +18,6 @@
 #include "../out/term.h"
 #include "cli.h"
 
-int cmd_demo(int argc, char **argv);
-
 /* Scales im so that it fits w x h pixels, keeping its aspect. */
 static Img *
 demo_fit(const Img *im, int w, int h, Err *e)
@@ -31,8 +29,7 @@ demo_fit(const Img *im, int w, int h, Err *e)
     return o;
 }
 
-int
-cmd_demo(int argc, char **argv)
+CLI_COMMAND(demo, "slices of the bundled sample, written as PNG and shown inline")
 {
     const char *file = "samples/ch2.nii.gz", *dir = "build/demo", *v;
     bool force_text = false;

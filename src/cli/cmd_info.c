@@ -6,8 +6,6 @@
 #include "../core/orient.h"
 #include "cli.h"
 
-int cmd_info(int argc, char **argv);
-
 static const char *const info_xform_names[VOL_XFORM_COUNT] = {
     "none (spacing only)", "qform", "sform", "header", "dicom",
 };
@@ -60,8 +58,7 @@ info_json(FILE *fp, const Vol *v, const char *path, double lo, double hi, const 
     fprintf(fp, "}\n");
 }
 
-int
-cmd_info(int argc, char **argv)
+CLI_COMMAND(info, "dimensions, spacing, datatype, range and orientation of a scan")
 {
     CliInput in;
     memset(&in, 0, sizeof in);

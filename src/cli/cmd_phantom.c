@@ -4,10 +4,7 @@
 #include "../alg/phantom.h"
 #include "cli.h"
 
-int cmd_phantom(int argc, char **argv);
-
-int
-cmd_phantom(int argc, char **argv)
+CLI_COMMAND(phantom, "synthetic volumes with exact answers (sphere, torus, ...)")
 {
     const char *name = NULL, *out = NULL, *v;
     long size = 64;

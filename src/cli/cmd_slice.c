@@ -8,8 +8,6 @@
 #include "../core/alloc.h"
 #include "cli.h"
 
-int cmd_slice(int argc, char **argv);
-
 static void
 slice_help(void)
 {
@@ -49,8 +47,7 @@ slice_json(FILE *fp, const Img *im, OsliceAxis ax, long index, long count, Oslic
             im->uy[1], im->uy[2]);
 }
 
-int
-cmd_slice(int argc, char **argv)
+CLI_COMMAND(slice, "an orthogonal slice (axial, coronal, sagittal) as PNG or sixel")
 {
     CliInput in;
     memset(&in, 0, sizeof in);
