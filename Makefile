@@ -94,10 +94,13 @@ check: tests
 sanitize:
 	$(MAKE) BUILD=build-san SAN=1 check
 
-$(BUILD)/bench_io: tests/bench/bench_io.c $(LIBA)
+# Each tests/bench/bench_NAME.c is a benchmark driver (build/bench_NAME);
+# each tests/bench/run_NAME.sh runs one against its peers (see tests/bench.sh).
+BENCH_BIN = $(patsubst tests/bench/%.c,$(BUILD)/%,$(wildcard tests/bench/bench_*.c))
+$(BUILD)/bench_%: tests/bench/bench_%.c $(LIBA)
 	$(CC) $(CPPFLAGS) -Isrc $(CFLAGS) $(PKG_CFLAGS) -o $@ $< $(LIBA) $(LDFLAGS) $(LDLIBS)
 
-bench: $(BIN) $(BUILD)/bench_io
+bench: $(BIN) $(BENCH_BIN)
 	@sh tests/bench.sh $(BUILD)
 
 deps:

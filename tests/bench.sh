@@ -1,6 +1,8 @@
 #!/bin/sh
 # `make bench`: anamica against its peers on the same inputs, in one run.
 # Prints: method input threads anamica_ms peer=peer_ms ratio (anamica/peer).
+# The foundation's measurements are here; each tests/bench/run_NAME.sh adds
+# its method's lines in the same columns (ratio < 1: anamica is faster).
 B=${1:-build}
 set -e
 "$B/anamica" convert samples/ch2.nii.gz "$B/ch2.nii" 2>/dev/null
@@ -39,3 +41,8 @@ if [ -x /usr/bin/time ]; then
 else
     echo "peak-MiB: skipped, /usr/bin/time not installed (Debian package time)"
 fi
+
+for f in tests/bench/run_*.sh; do
+    [ -f "$f" ] && sh "$f" "$B"
+done
+exit 0
