@@ -2,6 +2,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "../core/alloc.h"
 #include "cli.h"
@@ -61,6 +62,11 @@ main(int argc, char **argv)
         if (strcmp(argv[1], cli_cmds[i].name) == 0) {
             return cli_cmds[i].run(argc - 1, argv + 1);
         }
+    }
+    /* `anamica FILE` and `anamica --graphics=... FILE` start the viewer */
+    if (strncmp(argv[1], "--graphics", 10) == 0 || strncmp(argv[1], "--journal", 9) == 0
+        || access(argv[1], F_OK) == 0) {
+        return cmd_view(argc, argv);
     }
     fprintf(stderr, "anamica: unknown command '%s'\ntry 'anamica --help'\n", argv[1]);
     return CLI_USAGE;

@@ -519,6 +519,12 @@ mha_data_path(const MhaHdr *h, const char *path, char *out, size_t cap, bool *lo
     if (w < 0 || (size_t)w >= cap) {
         return err_set(e, ERR_RANGE, "%s: data file path is too long", path);
     }
+    /* A FIFO or device named by a hostile header would block the open or the read. */
+    struct stat st;
+    if (stat(out, &st) == 0 && !S_ISREG(st.st_mode)) {
+        return err_set(e, ERR_FORMAT, "%s: ElementDataFile %.200s is not a regular file", path,
+                       out);
+    }
     return ERR_OK;
 }
 
@@ -657,6 +663,9 @@ mha_read(Vol **out, const char *path, int frame, Err *e)
     }
     rfile_close(&f);
     if (rc) {
+        if (!local) {
+            err_wrap(e, "%s: ElementDataFile", path);
+        }
         vol_unref(v);
         return rc;
     }

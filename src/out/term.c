@@ -90,5 +90,33 @@ term_probe(TermCaps *c, int in_fd, int out_fd, int timeout_ms)
             }
         }
     }
+    if (c->sixel) {
+        /* maximum sixel geometry: ESC [ ? 2 ; 4 ; 0 S -> ESC [ ? 2 ; 0 ; W ; H S.  xterm
+         * draws nothing at all for an image one pixel larger. */
+        if (term_query(in_fd, out_fd, "\033[?2;4;0S", 'S', buf, sizeof buf, timeout_ms) > 0) {
+            char *p = strchr(buf, '?');
+            long item = p ? strtol(p + 1, &p, 10) : 0;
+            long status = (p && *p == ';') ? strtol(p + 1, &p, 10) : -1;
+            long w = (p && *p == ';') ? strtol(p + 1, &p, 10) : 0;
+            long h = (p && *p == ';') ? strtol(p + 1, &p, 10) : 0;
+            if (item == 2 && status == 0 && w > 0 && h > 0) {
+                c->max_px_w = (int)w;
+                c->max_px_h = (int)h;
+            }
+        }
+    }
+    if (c->px_w <= 0 || c->px_h <= 0) {
+        /* no pixel size from the kernel: ask the terminal for its cell size */
+        if (term_query(in_fd, out_fd, "\033[16t", 't', buf, sizeof buf, timeout_ms) > 0) {
+            char *p = strchr(buf, '[');
+            long kind = p ? strtol(p + 1, &p, 10) : 0;
+            long ch = (p && *p == ';') ? strtol(p + 1, &p, 10) : 0;
+            long cw = (p && *p == ';') ? strtol(p + 1, &p, 10) : 0;
+            if (kind == 6 && ch > 0 && cw > 0 && ch < 256 && cw < 256) {
+                c->cell_w = (int)cw;
+                c->cell_h = (int)ch;
+            }
+        }
+    }
     tcsetattr(in_fd, TCSANOW, &old);
 }

@@ -19,6 +19,7 @@ typedef struct TermCaps {
     int cols, rows;          /* cells */
     int px_w, px_h;          /* pixels of the text area (0 when unknown) */
     int cell_w, cell_h;      /* pixels per cell (estimated when unknown) */
+    int max_px_w, max_px_h;  /* largest sixel image the terminal draws (0 = unknown) */
     bool color256;           /* TERM suggests 256 colours */
 } TermCaps;
 

@@ -1,0 +1,77 @@
+/* ui.h - the terminal user interface (the only code that includes curses).
+ *
+ * Layer: ui, a thin client.  It shows windows of results (slice views of the
+ * loaded volume with a linked crosshair, images, plots, renderings, the job
+ * list), tiles them, stows them in a tray, and draws images inline: sixel
+ * where the terminal has it, coloured character cells where it does not.
+ * Images are written to the terminal after curses has flushed its own
+ * output, into window areas curses never writes, and are made at the window's
+ * real pixel size.  All computing goes through the core and alg functions.
+ */
+#ifndef ANAMICA_UI_H
+#define ANAMICA_UI_H
+
+#include <stdbool.h>
+
+#include "../core/img.h"
+#include "../core/pix.h"
+#include "../core/vol.h"
+#include "../out/term.h"
+
+typedef enum { UI_GFX_NONE, UI_GFX_CELLS, UI_GFX_SIXEL, UI_GFX_COUNT } UiGfx;
+
+typedef enum { UIW_SLICE, UIW_IMAGE, UIW_PLOT, UIW_JOBS, UIW_HELP, UIW_COUNT } UiWinKind;
+
+typedef struct UiWin {
+    UiWinKind kind;
+    char title[80];
+    bool stowed;
+    int y, x, h, w;          /* cells, border included */
+    int axis;                /* UIW_SLICE: OsliceAxis */
+    Img *img;                /* owned: what the window shows (NULL for slices: made on demand) */
+    double lo, hi;           /* display window of img */
+    bool dirty;              /* the image must be sent again */
+    /* where the image landed, for mapping the crosshair (pixels) */
+    int px_w, px_h;
+} UiWin;
+
+enum { UI_MAX_WINS = 24 };
+
+typedef struct Ui {
+    TermCaps caps;
+    UiGfx gfx;
+    int max_px_w, max_px_h;  /* the terminal's largest sixel image */
+    Vol *vol;                /* owned reference; NULL when nothing is loaded */
+    char path[1024];
+    long cross[3];           /* crosshair voxel index i, j, k */
+    double lo, hi;           /* display window of the volume */
+    UiWin *wins[UI_MAX_WINS];
+    int n_wins, focus;
+    bool quit, relayout, full_redraw;
+    char status[ERR_MSG_MAX + 64];
+    const char *journal;     /* file the session's command lines go to, or NULL */
+} Ui;
+
+typedef struct UiOpts {
+    const char *path;        /* scan to open, may be NULL */
+    UiGfx gfx;               /* UI_GFX_COUNT = probe */
+    const char *journal;
+} UiOpts;
+
+/* Runs the TUI until the user quits; returns an exit status. */
+int ui_run(const UiOpts *o);
+
+/* ui_gfx.c: pixels of images on the terminal */
+UiGfx ui_gfx_from_name(const char *name);       /* UI_GFX_COUNT if unknown */
+const char *ui_gfx_name(UiGfx g);
+/* Sends p to the terminal with its top-left corner at cell (row, col) (0-based). */
+void ui_gfx_put(const Ui *ui, const Pix *p, int row, int col);
+
+/* ui_win.c: windows and layout */
+UiWin *ui_win_add(Ui *ui, UiWinKind kind, const char *title);
+void ui_win_close(Ui *ui, int idx);
+void ui_layout(Ui *ui, int rows, int cols);
+/* The pixel raster for a window's content area, made at its real size. */
+Pix *ui_win_raster(Ui *ui, UiWin *w, int *cells_w, int *cells_h);
+
+#endif

@@ -1,0 +1,358 @@
+/* ui_main.c - the TUI's start, screen loop and keys. */
+#include <curses.h>
+#include <locale.h>
+#include <math.h>
+#include <poll.h>
+#include <stdlib.h>
+#include <string.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include "../alg/oslice.h"
+#include "../alg/pctl.h"
+#include "../core/orient.h"
+#include "../io/vio.h"
+#include "../out/out_png.h"
+#include "ui.h"
+
+Img *ui_view_slice(Ui *ui, const UiWin *w);
+void ui_view_draw(Ui *ui, UiWin *w);
+
+static const char *const ui_help_lines[] = {
+    "anamica - keys",
+    "",
+    "  arrows        move the crosshair in the focused slice view",
+    "  PgUp PgDn     previous / next slice in the focused view",
+    "  Tab           focus the next window",
+    "  w W           narrower / wider display window",
+    "  l L           lower / higher display level",
+    "  s             stow the focused window in the tray",
+    "  1 .. 9        bring tray window N back",
+    "  x             close the focused window",
+    "  S             save the focused window as PNG (current folder)",
+    "  r             redraw the screen",
+    "  ? F1          this help;  q  quit",
+};
+
+static void
+ui_status(Ui *ui, const char *fmt, const char *arg)
+{
+    snprintf(ui->status, sizeof ui->status, fmt, arg);
+}
+
+static int
+ui_open(Ui *ui, const char *path)
+{
+    Err e;
+    Vol *v = NULL;
+    if (vio_read(&v, path, NULL, &e)) {
+        snprintf(ui->status, sizeof ui->status, "%s", e.msg);
+        return ERR_IO;
+    }
+    vol_unref(ui->vol);
+    ui->vol = v;
+    snprintf(ui->path, sizeof ui->path, "%s", path);
+    for (int i = 0; i < 3; i++) {
+        ui->cross[i] = (long)v->dim[i] / 2;
+    }
+    if (pctl_vol(v, 0.5, 99.5, &ui->lo, &ui->hi, &e) || !(ui->hi > ui->lo)) {
+        ui->lo = 0;
+        ui->hi = 1;
+    }
+    /* the three orthogonal views, linked through the crosshair */
+    for (int i = ui->n_wins - 1; i >= 0; i--) {
+        if (ui->wins[i]->kind == UIW_SLICE) {
+            ui_win_close(ui, i);
+        }
+    }
+    for (int a = 0; a < OSLICE_COUNT; a++) {
+        UiWin *w = ui_win_add(ui, UIW_SLICE, oslice_axis_name((OsliceAxis)a));
+        if (w) {
+            w->axis = a;
+        }
+    }
+    ui->focus = 0;
+    char codes[4];
+    orient_codes(&v->ijk_to_ras, codes);
+    snprintf(ui->status, sizeof ui->status, "%s: %zux%zux%zu %s, %s", path, v->dim[0], v->dim[1],
+             v->dim[2], vol_type_name(v->type), codes);
+    return ERR_OK;
+}
+
+/* Moves the crosshair by (dx, dy) pixels of the focused slice view. */
+static void
+ui_cross_move(Ui *ui, UiWin *w, int dx, int dy, int dslice)
+{
+    if (!ui->vol || w->kind != UIW_SLICE) {
+        return;
+    }
+    Img *im = ui_view_slice(ui, w);
+    if (!im) {
+        return;
+    }
+    Mat4 inv;
+    if (mat4_invert(&inv, &ui->vol->ijk_to_ras)) {
+        double ijk[3] = { (double)ui->cross[0], (double)ui->cross[1], (double)ui->cross[2] };
+        double p[3], q[3];
+        vol_index_to_ras(ui->vol, ijk, p);
+        for (int i = 0; i < 3; i++) {
+            p[i] += dx * im->ux[i] + dy * im->uy[i];
+        }
+        mat4_apply(q, &inv, p);
+        for (int i = 0; i < 3; i++) {
+            long v = lround(q[i]);
+            ui->cross[i] = v < 0 ? 0 : (v >= (long)ui->vol->dim[i] ? (long)ui->vol->dim[i] - 1 : v);
+        }
+    }
+    if (dslice) {
+        int va = oslice_voxel_axis(ui->vol, (OsliceAxis)w->axis);
+        long v = ui->cross[va] + dslice;
+        ui->cross[va] = v < 0 ? 0 : (v >= (long)ui->vol->dim[va] ? (long)ui->vol->dim[va] - 1 : v);
+    }
+    img_free(im);
+    for (int i = 0; i < ui->n_wins; i++) {
+        if (ui->wins[i]->kind == UIW_SLICE) {
+            ui->wins[i]->dirty = true;
+        }
+    }
+}
+
+static void
+ui_save_png(Ui *ui, UiWin *w)
+{
+    Err e;
+    Img *im = w->kind == UIW_SLICE && ui->vol ? ui_view_slice(ui, w) : w->img;
+    if (!im) {
+        ui_status(ui, "%s: nothing to save", w->title);
+        return;
+    }
+    static int n;
+    char path[128];
+    snprintf(path, sizeof path, "anamica-%s-%d.png", w->title, ++n);
+    double lo = w->kind == UIW_SLICE ? ui->lo : w->lo, hi = w->kind == UIW_SLICE ? ui->hi : w->hi;
+    Pix *p = pix_from_img(im, lo, hi, &e);
+    if (p && out_png_write(path, p, "anamica (interactive)", &e) == ERR_OK) {
+        ui_status(ui, "saved %s", path);
+    } else {
+        snprintf(ui->status, sizeof ui->status, "%s", e.msg);
+    }
+    pix_free(p);
+    if (im != w->img) {
+        img_free(im);
+    }
+}
+
+static void
+ui_window_level(Ui *ui, double dwidth, double dlevel)
+{
+    double c = 0.5 * (ui->lo + ui->hi), wd = ui->hi - ui->lo;
+    wd *= dwidth;
+    c += dlevel * wd;
+    ui->lo = c - 0.5 * wd;
+    ui->hi = c + 0.5 * wd;
+    char buf[96];
+    snprintf(buf, sizeof buf, "window %.4g .. %.4g", ui->lo, ui->hi);
+    ui_status(ui, "%s", buf);
+    for (int i = 0; i < ui->n_wins; i++) {
+        ui->wins[i]->dirty = ui->wins[i]->dirty || ui->wins[i]->kind == UIW_SLICE;
+    }
+}
+
+static void
+ui_draw_frame(Ui *ui)
+{
+    int rows = LINES, cols = COLS;
+    attron(A_REVERSE);
+    mvhline(0, 0, ' ', cols);
+    mvprintw(0, 1, "anamica  %s  [%s]", ui->path[0] ? ui->path : "(no scan)", ui_gfx_name(ui->gfx));
+    mvprintw(0, cols > 20 ? cols - 18 : 0, "? help  q quit");
+    attroff(A_REVERSE);
+    for (int i = 0; i < ui->n_wins; i++) {
+        UiWin *w = ui->wins[i];
+        if (w->stowed || w->w < 3 || w->h < 3) {
+            continue;
+        }
+        WINDOW *bw = newwin(w->h, w->w, w->y, w->x);
+        if (!bw) {
+            continue;
+        }
+        if (i == ui->focus) {
+            wattron(bw, A_BOLD);
+        }
+        box(bw, 0, 0);
+        char t[96];
+        if (w->kind == UIW_SLICE && ui->vol) {
+            int va = oslice_voxel_axis(ui->vol, (OsliceAxis)w->axis);
+            snprintf(t, sizeof t, " %s %ld/%zu ", w->title, ui->cross[va], ui->vol->dim[va] - 1);
+        } else {
+            snprintf(t, sizeof t, " %s ", w->title);
+        }
+        mvwaddnstr(bw, 0, 2, t, w->w - 4);
+        wattroff(bw, A_BOLD);
+        if (w->kind == UIW_HELP) {
+            int n = (int)(sizeof ui_help_lines / sizeof ui_help_lines[0]);
+            for (int k = 0; k < n && k < w->h - 2; k++) {
+                mvwaddnstr(bw, 1 + k, 1, ui_help_lines[k], w->w - 2);
+            }
+        }
+        /* the content area is left alone: images go there after doupdate */
+        wnoutrefresh(bw);
+        delwin(bw);
+    }
+    /* tray: stowed windows as numbered names */
+    mvhline(rows - 2, 0, ' ', cols);
+    int x = 0, k = 0;
+    mvprintw(rows - 2, x, "tray:");
+    x += 6;
+    for (int i = 0; i < ui->n_wins; i++) {
+        if (ui->wins[i]->stowed) {
+            mvprintw(rows - 2, x, "[%d %s]", ++k, ui->wins[i]->title);
+            x += (int)strlen(ui->wins[i]->title) + 5;
+        }
+    }
+    /* status line with the value under the crosshair */
+    mvhline(rows - 1, 0, ' ', cols);
+    if (ui->vol) {
+        double ijk[3] = { (double)ui->cross[0], (double)ui->cross[1], (double)ui->cross[2] }, p[3];
+        vol_index_to_ras(ui->vol, ijk, p);
+        double val = vol_value_at(ui->vol, vol_index(ui->vol, (size_t)ui->cross[0],
+                                                     (size_t)ui->cross[1], (size_t)ui->cross[2]));
+        mvprintw(rows - 1, 0, "voxel %ld,%ld,%ld  RAS %.1f,%.1f,%.1f mm  value %.6g  | %s",
+                 ui->cross[0], ui->cross[1], ui->cross[2], p[0], p[1], p[2], val, ui->status);
+    } else {
+        mvprintw(rows - 1, 0, "%s", ui->status);
+    }
+    wnoutrefresh(stdscr);
+}
+
+static void
+ui_key(Ui *ui, int ch)
+{
+    UiWin *w = ui->focus >= 0 && ui->focus < ui->n_wins ? ui->wins[ui->focus] : NULL;
+    switch (ch) {
+    case 'q':
+        ui->quit = true;
+        break;
+    case '\t':
+        for (int k = 1; k <= ui->n_wins; k++) {
+            int i = (ui->focus + k) % ui->n_wins;
+            if (!ui->wins[i]->stowed) {
+                ui->focus = i;
+                break;
+            }
+        }
+        break;
+    case KEY_LEFT: case KEY_RIGHT: case KEY_UP: case KEY_DOWN:
+        if (w) {
+            ui_cross_move(ui, w, ch == KEY_LEFT ? -1 : ch == KEY_RIGHT ? 1 : 0,
+                          ch == KEY_UP ? -1 : ch == KEY_DOWN ? 1 : 0, 0);
+        }
+        break;
+    case KEY_PPAGE: case KEY_NPAGE:
+        if (w) {
+            ui_cross_move(ui, w, 0, 0, ch == KEY_PPAGE ? -1 : 1);
+        }
+        break;
+    case 'w': ui_window_level(ui, 1 / 1.25, 0); break;
+    case 'W': ui_window_level(ui, 1.25, 0); break;
+    case 'l': ui_window_level(ui, 1, -0.05); break;
+    case 'L': ui_window_level(ui, 1, 0.05); break;
+    case 's':
+        if (w) {
+            w->stowed = true;
+            ui->relayout = true;
+            ui_key(ui, '\t');
+        }
+        break;
+    case 'x':
+        ui_win_close(ui, ui->focus);
+        break;
+    case 'S':
+        if (w) {
+            ui_save_png(ui, w);
+        }
+        break;
+    case '?': case KEY_F(1): {
+        UiWin *h = ui_win_add(ui, UIW_HELP, "help");
+        (void)h;
+        break;
+    }
+    case 'r': case KEY_RESIZE:
+        ui->relayout = true;
+        break;
+    default:
+        if (ch >= '1' && ch <= '9') {
+            int k = 0;
+            for (int i = 0; i < ui->n_wins; i++) {
+                if (ui->wins[i]->stowed && ++k == ch - '0') {
+                    ui->wins[i]->stowed = false;
+                    ui->focus = i;
+                    ui->relayout = true;
+                }
+            }
+        }
+        break;
+    }
+}
+
+int
+ui_run(const UiOpts *o)
+{
+    Ui *ui = calloc(1, sizeof *ui);
+    if (!ui) {
+        return 1;
+    }
+    ui->journal = o->journal;
+    /* probe before curses owns the terminal; late replies are swallowed */
+    term_probe(&ui->caps, STDIN_FILENO, STDOUT_FILENO, 250);
+    usleep(30000);
+    tcflush(STDIN_FILENO, TCIFLUSH);
+    ui->gfx = o->gfx != UI_GFX_COUNT ? o->gfx : ui->caps.sixel ? UI_GFX_SIXEL : UI_GFX_CELLS;
+    ui->max_px_w = ui->caps.max_px_w > 0 ? ui->caps.max_px_w : 1000;
+    ui->max_px_h = ui->caps.max_px_h > 0 ? ui->caps.max_px_h : 1000;
+    snprintf(ui->status, sizeof ui->status, "graphics: %s", ui_gfx_name(ui->gfx));
+    if (o->path) {
+        ui_open(ui, o->path);
+    }
+    setlocale(LC_CTYPE, "");
+    initscr();
+    cbreak();
+    noecho();
+    keypad(stdscr, TRUE);
+    curs_set(0);
+    nodelay(stdscr, TRUE);
+    ui->relayout = true;
+    while (!ui->quit) {
+        if (ui->relayout) {
+            ui_layout(ui, LINES, COLS);
+            clear();
+            for (int i = 0; i < ui->n_wins; i++) {
+                ui->wins[i]->dirty = true;
+            }
+            ui->relayout = false;
+        }
+        ui_draw_frame(ui);
+        doupdate();
+        fflush(stdout);
+        for (int i = 0; i < ui->n_wins; i++) {
+            UiWin *w = ui->wins[i];
+            if (!w->stowed && w->dirty && w->kind != UIW_HELP && w->kind != UIW_JOBS) {
+                ui_view_draw(ui, w);
+                w->dirty = false;
+            }
+        }
+        struct pollfd pf = { STDIN_FILENO, POLLIN, 0 };
+        poll(&pf, 1, 500);
+        int ch;
+        while ((ch = getch()) != ERR) {
+            ui_key(ui, ch);
+        }
+    }
+    endwin();
+    while (ui->n_wins) {
+        ui_win_close(ui, ui->n_wins - 1);
+    }
+    vol_unref(ui->vol);
+    free(ui);
+    return 0;
+}
