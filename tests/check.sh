@@ -1,19 +1,31 @@
 #!/bin/sh
-# Runs the unit tests and the command-line tests; prints the combined
-# "N passed, N failed" as the last line and exits non-zero on any failure.
+# Runs the unit tests, then every command-line script (tests/cli*.sh) and the
+# TUI script (tests/tui.sh); prints each one's count and, as the last line,
+# the combined "N passed, N failed".  Exits non-zero on any failure.
 B=${1:-build}
 out=$(mktemp)
-"$B/tests/run" | tee "$out"
-u=$(tail -n 1 "$out")
-sh tests/cli.sh "$B" | tee "$out"
-c=$(tail -n 1 "$out")
+tp=0
+tf=0
+summary=""
+run() { # NAME CMD...
+    name=$1; shift
+    "$@" | tee "$out"
+    last=$(tail -n 1 "$out")
+    p=$(echo "$last" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\1/p')
+    f=$(echo "$last" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\2/p')
+    if [ -z "$p" ]; then
+        p=0; f=1
+        echo "$name did not finish"
+    fi
+    tp=$((tp + p))
+    tf=$((tf + f))
+    summary="$summary $name: $p/$((p + f));"
+}
+run unit "$B/tests/run"
+for s in tests/cli*.sh tests/tui.sh; do
+    [ -f "$s" ] && run "$(basename "$s" .sh)" sh "$s" "$B"
+done
 rm -f "$out"
-up=$(echo "$u" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\1/p')
-uf=$(echo "$u" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\2/p')
-cp=$(echo "$c" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\1/p')
-cf=$(echo "$c" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\2/p')
-[ -n "$up" ] || { up=0; uf=1; echo "unit tests did not finish"; }
-[ -n "$cp" ] || { cp=0; cf=1; echo "command-line tests did not finish"; }
-echo "unit: $up passed, $uf failed; command line: $cp passed, $cf failed"
-echo "$((up + cp)) passed, $((uf + cf)) failed"
-[ $((uf + cf)) -eq 0 ]
+echo "passed per suite:$summary"
+echo "$tp passed, $tf failed"
+[ "$tf" -eq 0 ]

@@ -52,14 +52,14 @@ bspline_cyclic_solve(double *x, const double *r, int n, double *w)
 }
 
 int
-bspline_fit(BSpline **out, const double *xy, int n, Err *e)
+bspline_points_clean(double *dst, int *m_out, const double *xy, int n, const char *what, Err *e)
 {
-    *out = NULL;
+    *m_out = 0;
     if (n < 3) {
-        return err_set(e, ERR_RANGE, "a closed b-spline needs at least 3 points, got %d", n);
+        return err_set(e, ERR_RANGE, "%s needs at least 3 points, got %d", what, n);
     }
     if (n > BSPLINE_MAX_POINTS) {
-        return err_set(e, ERR_RANGE, "a b-spline takes at most %d points, got %d",
+        return err_set(e, ERR_RANGE, "%s takes at most %d points, got %d", what,
                        BSPLINE_MAX_POINTS, n);
     }
     double lo[2] = { INFINITY, INFINITY }, hi[2] = { -INFINITY, -INFINITY };
@@ -67,7 +67,7 @@ bspline_fit(BSpline **out, const double *xy, int n, Err *e)
         for (int k = 0; k < 2; k++) {
             double v = xy[2 * i + k];
             if (!isfinite(v)) {
-                return err_set(e, ERR_RANGE, "point %d of the b-spline is not finite", i + 1);
+                return err_set(e, ERR_RANGE, "point %d of %s is not finite", i + 1, what);
             }
             lo[k] = v < lo[k] ? v : lo[k];
             hi[k] = v > hi[k] ? v : hi[k];
@@ -75,6 +75,57 @@ bspline_fit(BSpline **out, const double *xy, int n, Err *e)
     }
     double ext = fmax(hi[0] - lo[0], hi[1] - lo[1]);
     double tol = 1e-9 * (ext > 0 ? ext : 1.0);
+    /* drop consecutive repeats, then closing copies of the first point */
+    int m = 0;
+    for (int i = 0; i < n; i++) {
+        const double *p = xy + 2 * i;
+        if (m > 0 && fabs(p[0] - dst[2 * m - 2]) <= tol && fabs(p[1] - dst[2 * m - 1]) <= tol) {
+            continue;
+        }
+        dst[2 * m] = p[0];
+        dst[2 * m + 1] = p[1];
+        m++;
+    }
+    while (m > 1 && fabs(dst[0] - dst[2 * m - 2]) <= tol
+           && fabs(dst[1] - dst[2 * m - 1]) <= tol) {
+        m--;
+    }
+    if (m < 3) {
+        return err_set(e, ERR_RANGE, "%s needs at least 3 distinct points, got %d (repeated "
+                       "points are dropped)", what, m);
+    }
+    /* collinear: every point within tol of the line from P_0 to the farthest point */
+    int far = 0;
+    double fd = 0;
+    for (int i = 1; i < m; i++) {
+        double dx = dst[2 * i] - dst[0], dy = dst[2 * i + 1] - dst[1];
+        if (dx * dx + dy * dy > fd) {
+            fd = dx * dx + dy * dy;
+            far = i;
+        }
+    }
+    double lx = dst[2 * far] - dst[0], ly = dst[2 * far + 1] - dst[1];
+    double len = sqrt(fd), maxd = 0;
+    for (int i = 1; i < m; i++) {
+        double dx = dst[2 * i] - dst[0], dy = dst[2 * i + 1] - dst[1];
+        maxd = fmax(maxd, fabs(lx * dy - ly * dx) / len);
+    }
+    if (maxd <= tol) {
+        return err_set(e, ERR_RANGE, "the %d points of %s lie on one line, so it would "
+                       "enclose no area", m, what);
+    }
+    *m_out = m;
+    return ERR_OK;
+}
+
+int
+bspline_fit(BSpline **out, const double *xy, int n, Err *e)
+{
+    *out = NULL;
+    if (n < 3 || n > BSPLINE_MAX_POINTS) {
+        int m;
+        return bspline_points_clean(NULL, &m, xy, n, "a closed b-spline", e);
+    }
     BSpline *s = alloc_zero(1, sizeof *s, "b-spline", e);
     if (!s) {
         return ERR_NOMEM;
@@ -84,47 +135,10 @@ bspline_fit(BSpline **out, const double *xy, int n, Err *e)
         bspline_free(s);
         return ERR_NOMEM;
     }
-    /* drop consecutive repeats, then a closing copy of the first point */
-    int m = 0;
-    for (int i = 0; i < n; i++) {
-        const double *p = xy + 2 * i;
-        if (m > 0 && fabs(p[0] - s->pt[2 * m - 2]) <= tol
-            && fabs(p[1] - s->pt[2 * m - 1]) <= tol) {
-            continue;
-        }
-        s->pt[2 * m] = p[0];
-        s->pt[2 * m + 1] = p[1];
-        m++;
-    }
-    while (m > 1 && fabs(s->pt[0] - s->pt[2 * m - 2]) <= tol
-           && fabs(s->pt[1] - s->pt[2 * m - 1]) <= tol) {
-        m--;
-    }
-    if (m < 3) {
+    int m, rc = bspline_points_clean(s->pt, &m, xy, n, "a closed b-spline", e);
+    if (rc) {
         bspline_free(s);
-        return err_set(e, ERR_RANGE, "a closed b-spline needs at least 3 distinct points, "
-                       "got %d (repeated points are dropped)", m);
-    }
-    /* collinear: every point within tol of the line from P_0 to the farthest point */
-    int far = 0;
-    double fd = 0;
-    for (int i = 1; i < m; i++) {
-        double dx = s->pt[2 * i] - s->pt[0], dy = s->pt[2 * i + 1] - s->pt[1];
-        if (dx * dx + dy * dy > fd) {
-            fd = dx * dx + dy * dy;
-            far = i;
-        }
-    }
-    double lx = s->pt[2 * far] - s->pt[0], ly = s->pt[2 * far + 1] - s->pt[1];
-    double len = sqrt(fd), maxd = 0;
-    for (int i = 1; i < m; i++) {
-        double dx = s->pt[2 * i] - s->pt[0], dy = s->pt[2 * i + 1] - s->pt[1];
-        maxd = fmax(maxd, fabs(lx * dy - ly * dx) / len);
-    }
-    if (maxd <= tol) {
-        bspline_free(s);
-        return err_set(e, ERR_RANGE, "the %d points of the b-spline lie on one line, so the "
-                       "closed curve would enclose no area", m);
+        return rc;
     }
     s->n = m;
     s->ctl = alloc_array((size_t)m, 2 * sizeof(double), "b-spline control points", e);

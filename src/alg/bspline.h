@@ -41,6 +41,12 @@ typedef struct BSpline {
     double *coef;   /* 8n: piece i: x = coef[8i+0..3] (1, t, t^2, t^3), y = coef[8i+4..7] */
 } BSpline;
 
+/* The point rules above, shared with polygon ROIs: copies the n points to
+ * dst (room for 2n doubles) without repeats, *m = how many remain; errors
+ * name the object as `what` ("a polygon"). */
+int bspline_points_clean(double *dst, int *m, const double *xy, int n, const char *what,
+                         Err *e);
+
 /* Fits the closed spline through the n points xy[2n] (x0, y0, x1, y1, ...). */
 int bspline_fit(BSpline **out, const double *xy, int n, Err *e);
 void bspline_free(BSpline *s);

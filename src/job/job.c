@@ -1,6 +1,7 @@
 /* job.c - the Job record: creation, references, outcome, result hand-over. */
 #include "job.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>

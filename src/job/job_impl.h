@@ -32,6 +32,8 @@ struct Job {
     Job *all_next, *all_prev;  /* every job the scheduler knows */
     Job *c_next;               /* completion list */
     bool in_queue, in_all;
+    bool finished;             /* settled and put on the completion list */
+    const void *owner;         /* the Sched it was submitted to, or NULL */
     int final;                 /* -1, or the decided JobState while finishing */
 };
 

@@ -1,0 +1,58 @@
+#!/bin/sh
+# Drives the TUI in tmux (send-keys, capture-pane) with --graphics none and
+# checks the screen text and the files it writes.  Last line: N passed, N failed.
+B=${1:-build}
+A="$(pwd)/$B/anamica"
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL tui: $*"; }
+if ! command -v tmux >/dev/null 2>&1; then
+    echo "SKIP tui: tmux not installed"
+    echo "0 passed, 0 failed"
+    exit 0
+fi
+T=$(mktemp -d "${TMPDIR:-/tmp}/anamica-tui.XXXXXX")
+S="anamica-test-$$"
+trap 'tmux kill-session -t "$S" 2>/dev/null; rm -rf "$T"' EXIT
+screen() { tmux capture-pane -p -t "$S"; }
+# waitfor TEXT: polls the screen up to 10 s
+waitfor() {
+    i=0
+    while [ $i -lt 100 ]; do
+        if screen | grep -q -- "$1"; then return 0; fi
+        sleep 0.1
+        i=$((i + 1))
+    done
+    return 1
+}
+check() { if waitfor "$1"; then ok; else bad "screen lacks '$1'"; screen | head -40; fi; }
+keys() { tmux send-keys -t "$S" "$@"; sleep 0.3; }
+
+cd "$T" || exit 1
+cp -r "$OLDPWD/samples" .
+tmux new-session -d -s "$S" -x 160 -y 48 "$A view samples/ch2.nii.gz --graphics none; sleep 30"
+check "axial 90/180"
+check "coronal 108/216"
+check "sagittal 90/180"
+check "voxel 90,108,90"
+keys Right Right Up   # axial: screen right = patient L (i down), up = A (j up)
+check "voxel 88,109,90"
+keys PageDown
+check "axial 91/180"
+keys Tab
+keys PageUp
+check "coronal 108/216"
+keys s
+check "\[1 coronal\]"
+keys 1
+if screen | grep -q "\[1 coronal\]"; then bad "coronal still stowed"; else ok; fi
+keys S
+check "saved anamica-"
+ls anamica-*.png >/dev/null 2>&1 && ok || bad "no PNG saved"
+keys '?'
+check "this help"
+keys q
+sleep 0.5
+if tmux capture-pane -p -t "$S" 2>/dev/null | grep -q "axial"; then bad "still running after q"; else ok; fi
+echo "$pass passed, $fail failed"
