@@ -242,19 +242,17 @@ bspline_sample(const BSpline *s, int per_piece, double **xy, int *n_out, Err *e)
 int
 bspline_samples_for_step(const BSpline *s, double step)
 {
-    double longest = 0;
+    /* the fastest |S'(t)| (checked on 64 points per piece plus a margin for
+     * between them) bounds the distance covered by a parameter step */
+    double vmax = 0;
     for (int i = 0; i < s->n; i++) {
-        double len = 0, a[2], b[2];
-        bspline_eval_piece(s, i, 0.0, a, NULL, NULL);
-        for (int j = 1; j <= 64; j++) {
-            bspline_eval_piece(s, i, j / 64.0, b, NULL, NULL);
-            len += hypot(b[0] - a[0], b[1] - a[1]);
-            a[0] = b[0];
-            a[1] = b[1];
+        for (int j = 0; j <= 64; j++) {
+            double d[2];
+            bspline_eval_piece(s, i, j / 64.0, NULL, d, NULL);
+            vmax = fmax(vmax, hypot(d[0], d[1]));
         }
-        longest = fmax(longest, len);
     }
-    double k = step > 0 ? ceil(longest / step) : 4096;
+    double k = step > 0 ? ceil(1.01 * vmax / step) : 4096;
     return k < 4 ? 4 : (k > 4096 ? 4096 : (int)k);
 }
 

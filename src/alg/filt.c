@@ -3,6 +3,7 @@
 #include <math.h>
 #include <pthread.h>
 #include <stdatomic.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "../core/alloc.h"
@@ -71,15 +72,22 @@ filt_check(const Img *in, const char *op, Err *e)
     return ERR_OK;
 }
 
-/* A new grey image with in's size, spacing, position and edge letters. */
+/* A new grey image with in's size, spacing, position and edge letters.  The
+ * samples are left uninitialised (every filter writes all of them): zeroing
+ * a 512x512 image first costs as much as a Laplacian. */
 static Img *
 filt_new_like(const Img *in, Err *e)
 {
-    Img *o = img_new(in->w, in->h, 1, e);
-    if (o) {
-        float *d = o->data;
-        *o = *in;
-        o->data = d;
+    Img *o = alloc_array(1, sizeof *o, "image header", e);
+    if (!o) {
+        return NULL;
+    }
+    *o = *in;
+    o->nc = 1;
+    o->data = alloc_array((size_t)in->w * (size_t)in->h, sizeof(float), "image", e);
+    if (!o->data) {
+        alloc_free(o);
+        return NULL;
     }
     return o;
 }
@@ -93,18 +101,62 @@ typedef struct FiltJob {
     Err err;
 } FiltJob;
 
-static void *
-filt_job_main(void *arg)
+static void
+filt_job_do(FiltJob *j)
 {
-    FiltJob *j = arg;
     err_clear(&j->err);
     j->rc = j->fn(j->ctx, j->y0, j->y1, &j->err);
+}
+
+/* A pool of workers started on first use and kept: starting a thread costs
+ * about 50 us here, as much as a whole Laplacian of a 512x512 image.  Workers
+ * spin a little before sleeping, so chained calls find them awake.  One
+ * caller at a time; a second concurrent caller runs on its own thread. */
+static struct {
+    pthread_mutex_t mu, busy;
+    pthread_cond_t go, done;
+    int nworkers;
+    atomic_ulong gen;
+    FiltJob *jobs;
+    int njobs;
+    int pending;
+} filt_pool = { PTHREAD_MUTEX_INITIALIZER, PTHREAD_MUTEX_INITIALIZER, PTHREAD_COND_INITIALIZER,
+                PTHREAD_COND_INITIALIZER, 0, 0, NULL, 0, 0 };
+
+enum { FILT_SPIN = 50000 };
+
+static void *
+filt_worker(void *arg)
+{
+    int idx = (int)(intptr_t)arg;
+    unsigned long seen = 0;
+    for (;;) {
+        for (int k = 0; k < FILT_SPIN && atomic_load(&filt_pool.gen) == seen; k++) {
+#ifdef FILT_X86
+            _mm_pause();
+#endif
+        }
+        pthread_mutex_lock(&filt_pool.mu);
+        while (atomic_load(&filt_pool.gen) == seen) {
+            pthread_cond_wait(&filt_pool.go, &filt_pool.mu);
+        }
+        seen = atomic_load(&filt_pool.gen);
+        FiltJob *j = idx < filt_pool.njobs ? &filt_pool.jobs[idx] : NULL;
+        pthread_mutex_unlock(&filt_pool.mu);
+        if (j) {
+            filt_job_do(j);
+            pthread_mutex_lock(&filt_pool.mu);
+            if (--filt_pool.pending == 0) {
+                pthread_cond_signal(&filt_pool.done);
+            }
+            pthread_mutex_unlock(&filt_pool.mu);
+        }
+    }
     return NULL;
 }
 
 /* Runs fn over rows [0, h) split into bands, one per thread; the first
- * failing band's error is reported.  Small images stay on one thread, where
- * starting a thread costs more than it saves. */
+ * failing band's error is reported.  Small images stay on one thread. */
 static int
 filt_run(FiltRows fn, void *ctx, int w, int h, Err *e)
 {
@@ -113,31 +165,44 @@ filt_run(FiltRows fn, void *ctx, int w, int h, Err *e)
     if (n > h / 8) {
         n = h / 8;
     }
-    if (px < 32768 || n <= 1) {
+    if (px < 32768 || n <= 1 || pthread_mutex_trylock(&filt_pool.busy) != 0) {
         return fn(ctx, 0, h, e);
     }
+    while (filt_pool.nworkers < n - 1) {
+        pthread_t t;
+        if (pthread_create(&t, NULL, filt_worker, (void *)(intptr_t)(filt_pool.nworkers + 1))) {
+            break;
+        }
+        pthread_detach(t);
+        filt_pool.nworkers++;
+    }
+    if (n > filt_pool.nworkers + 1) {
+        n = filt_pool.nworkers + 1;
+    }
     FiltJob job[FILT_THREADS_MAX];
-    pthread_t tid[FILT_THREADS_MAX];
-    bool started[FILT_THREADS_MAX];
     for (int t = 0; t < n; t++) {
         job[t].fn = fn;
         job[t].ctx = ctx;
         job[t].y0 = (int)((long)h * t / n);
         job[t].y1 = (int)((long)h * (t + 1) / n);
         job[t].rc = ERR_OK;
-        started[t] = false;
     }
-    for (int t = 1; t < n; t++) {
-        started[t] = pthread_create(&tid[t], NULL, filt_job_main, &job[t]) == 0;
+    pthread_mutex_lock(&filt_pool.mu);
+    filt_pool.jobs = job;
+    filt_pool.njobs = n;
+    filt_pool.pending = n - 1;
+    atomic_fetch_add(&filt_pool.gen, 1);
+    pthread_cond_broadcast(&filt_pool.go);
+    pthread_mutex_unlock(&filt_pool.mu);
+    filt_job_do(&job[0]);
+    pthread_mutex_lock(&filt_pool.mu);
+    while (filt_pool.pending > 0) {
+        pthread_cond_wait(&filt_pool.done, &filt_pool.mu);
     }
-    filt_job_main(&job[0]);
-    for (int t = 1; t < n; t++) {
-        if (started[t]) {
-            pthread_join(tid[t], NULL);
-        } else {
-            filt_job_main(&job[t]); /* no thread: do the band here */
-        }
-    }
+    filt_pool.jobs = NULL;
+    filt_pool.njobs = 0;
+    pthread_mutex_unlock(&filt_pool.mu);
+    pthread_mutex_unlock(&filt_pool.busy);
     for (int t = 0; t < n; t++) {
         if (job[t].rc) {
             if (e) {

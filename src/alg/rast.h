@@ -58,13 +58,17 @@ typedef struct RastScene {
     uint8_t bg[3];
     int threads;           /* 0 = all cores */
     bool cull_back;        /* false (default): two-sided, nothing culled */
+    bool box_set;          /* true: zoom 1 fits box_min..box_max (e.g. the volume's box,
+                              so that a changing mesh keeps the frame); false: the
+                              meshes' box */
+    double box_min[3], box_max[3];
 } RastScene;
 
 /* view_default, shade_default, black background, all cores, no meshes. */
 void rast_scene_default(RastScene *s);
 
-/* Bounding box of the finite vertices used by the scene's triangles
- * (min > max when there are none). */
+/* The scene's box: box_min/max when box_set, else the box of the finite
+ * vertices of the meshes that have triangles (min > max when there are none). */
 void rast_scene_bbox(const RastScene *s, double bmin[3], double bmax[3]);
 
 /* The camera rast_render uses for this scene (for picking, overlays and the

@@ -1,0 +1,148 @@
+/* optable.c - the operations, their fields, ranges, defaults and help (data only). */
+#include "optable.h"
+
+#define N(a) ((int)(sizeof a / sizeof a[0]))
+#define HUGE_MM 1e6   /* coordinates and intensities: any finite value a scan may hold */
+
+/* Field shorthands: NUM(name, min, max, integer, default, help) etc. */
+#define NUM(n, lo, hi, in, d, h) { n, MENU_FIELD_NUMBER, lo, hi, in, NULL, d, h }
+#define CHO(n, c, d, h) { n, MENU_FIELD_CHOICE, 0, 0, false, c, d, h }
+#define TXT(n, d, h) { n, MENU_FIELD_TEXT, 0, 0, false, NULL, d, h }
+#define FIL(n, d, h) { n, MENU_FIELD_FILE, 0, 0, false, NULL, d, h }
+#define PNT(n, h) { n, MENU_FIELD_POINT, 0, 0, false, NULL, NULL, h }
+#define ROI(n, h) { n, MENU_FIELD_ROI, 0, 0, false, NULL, NULL, h }
+
+/* ---- File ---- */
+static const MenuOpField f_open[] = {
+    FIL("file", NULL, "a scan: NIfTI, MetaImage, DICOM (file or folder), NumPy, PNG"),
+};
+static const MenuOpField f_save_png[] = {
+    FIL("output", "view.png", "the PNG to write (the window's image as shown)"),
+};
+static const MenuOpField f_convert[] = {
+    FIL("output", "scan.nii.gz", "the volume to write: .nii, .nii.gz, .mha, .mhd"),
+};
+
+/* ---- View ---- */
+static const MenuOpField f_slice[] = {
+    CHO("axis", "axial|coronal|sagittal", "axial", "the plane of the slice"),
+    NUM("index", 0, 65535, true, NULL, "voxel index along the cut axis (empty: the middle)"),
+};
+static const MenuOpField f_level[] = {
+    CHO("preset", "auto|bone|soft|brain|lung|custom", "auto",
+        "auto: 0.5 and 99.5 percentiles; custom: the values below"),
+    NUM("lo", -HUGE_MM, HUGE_MM, false, NULL, "value drawn black (custom)"),
+    NUM("hi", -HUGE_MM, HUGE_MM, false, NULL, "value drawn white (custom)"),
+};
+static const MenuOpField f_zoom[] = {
+    NUM("factor", 0.125, 16, false, "2", "magnification (bilinear); below 1 shrinks"),
+};
+static const MenuOpField f_rotate[] = {
+    NUM("turns", 1, 3, true, "1", "quarter turns counter-clockwise"),
+};
+static const MenuOpField f_slice_step[] = {
+    NUM("by", -1000, 1000, true, "1", "slices to move along the cut axis"),
+};
+static const MenuOpField f_move[] = {
+    CHO("dir", "left|right|up|down", "right", "direction of the crosshair"),
+    CHO("big", "no|yes", "no", "yes: ten pixels at a time"),
+};
+
+/* ---- Image ---- */
+static const MenuOpField f_filter[] = {
+    CHO("op", "gaussian|lowpass|invgauss|highpass|sobel|laplacian", "gaussian",
+        "the filter"),
+    NUM("sigma", 0.1, 50, false, "1", "gaussian / invgauss width in pixels"),
+    NUM("size", 3, 99, true, "3", "lowpass / highpass box size (odd)"),
+    NUM("amount", 0, 10, false, "1", "invgauss: how much of the detail is added back"),
+    CHO("component", "mag|x|y", "mag", "sobel: gradient magnitude or one component"),
+    CHO("neighbours", "4|8", "4", "laplacian: 4 (5-point) or 8 neighbours"),
+};
+static const MenuOpField f_calc[] = {
+    TXT("expr", "b = a", "image algebra, e.g. 'b = a - gauss(a, 2)' (see doc/calc.md)"),
+};
+static const MenuOpField f_equalize[] = {
+    NUM("bins", 2, 65536, true, "256", "histogram bins"),
+};
+static const MenuOpField f_window[] = {
+    TXT("range", NULL, "LO:HI, the intensity window to keep and stretch"),
+    CHO("outside", "no|yes", "no", "yes: keep the pixels outside the window instead"),
+};
+static const MenuOpField f_roi[] = {
+    CHO("shape", "rect|circle|poly|bspline", "rect", "the kind of region"),
+    ROI("region", "the region, picked on the image"),
+    CHO("outside", "no|yes", "no", "yes: keep the pixels outside the region"),
+    CHO("crop", "no|yes", "no", "yes: crop to the region's bounding box"),
+};
+
+/* ---- Measure ---- */
+static const MenuOpField f_probe[] = {
+    PNT("at", "the pixel to probe: value and gradient"),
+};
+static const MenuOpField f_profile[] = {
+    PNT("from", "start of the line"),
+    PNT("to", "end of the line"),
+    NUM("samples", 2, 100000, true, NULL, "samples along the line (empty: one per pixel)"),
+};
+static const MenuOpField f_hist[] = {
+    ROI("region", "the region counted (empty: the whole image)"),
+    NUM("bins", 2, 4096, true, "64", "histogram bins"),
+};
+
+/* ---- Surface ---- */
+static const MenuOpField f_iso[] = {
+    NUM("level", -HUGE_MM, HUGE_MM, false, NULL, "the iso value (empty: from the histogram)"),
+    NUM("step", 1, 16, true, "1", "voxel step: 2 or more for a quick, coarse surface"),
+    FIL("output", NULL, "write the mesh (.stl, .obj, .ply) instead of showing it"),
+};
+static const MenuOpField f_render[] = {
+    CHO("view", "front|back|left|right|top|bottom", "front", "the side seen"),
+    NUM("azimuth", -180, 180, false, "0", "rotation about the vertical axis (degrees)"),
+    NUM("elevation", -90, 90, false, "0", "tilt up or down (degrees)"),
+};
+
+const MenuOp optable_ops[] = {
+    { "open", "open a scan in a new set of slice views", f_open, N(f_open) },
+    { "save_png", "save the current window's image as PNG", f_save_png, N(f_save_png) },
+    { "convert", "write the loaded volume in another format", f_convert, N(f_convert) },
+    { "info", "dimensions, spacing, orientation of the loaded scan", NULL, 0 },
+    { "quit", "leave anamica (running jobs are cancelled)", NULL, 0 },
+
+    { "slice", "an axial, coronal or sagittal slice", f_slice, N(f_slice) },
+    { "slice_step", "the next or previous slice", f_slice_step, N(f_slice_step) },
+    { "level", "window / level of the display", f_level, N(f_level) },
+    { "zoom", "magnify the image", f_zoom, N(f_zoom) },
+    { "rotate", "rotate the image by quarter turns", f_rotate, N(f_rotate) },
+    { "move", "move the crosshair", f_move, N(f_move) },
+    { "pick", "place a point at the crosshair", NULL, 0 },
+    { "unpick", "remove the last point placed", NULL, 0 },
+
+    { "filter", "filter the image (gaussian, lowpass, sobel, ...)", f_filter, N(f_filter) },
+    { "calc", "image algebra", f_calc, N(f_calc) },
+    { "equalize", "histogram equalisation", f_equalize, N(f_equalize) },
+    { "window", "keep an intensity window, stretched", f_window, N(f_window) },
+    { "roi", "keep a region of interest", f_roi, N(f_roi) },
+
+    { "probe", "value and gradient at a point", f_probe, N(f_probe) },
+    { "profile", "values along a line, as a plot", f_profile, N(f_profile) },
+    { "hist", "histogram of a region, as a plot", f_hist, N(f_hist) },
+
+    { "iso", "isosurface (marching cubes) of the volume", f_iso, N(f_iso) },
+    { "render", "view of the surface or volume rendering", f_render, N(f_render) },
+
+    { "jobs", "show the job list", NULL, 0 },
+    { "job_cancel", "cancel the selected job (in the job list: the job under the cursor)",
+      NULL, 0 },
+    { "job_cancel_all", "cancel every job", NULL, 0 },
+
+    { "menu", "open the menu bar", NULL, 0 },
+    { "command", "type an anamica command line (as in the batch CLI)", NULL, 0 },
+    { "help", "the keys of this window and what they do", NULL, 0 },
+    { "win_next", "go to the next window", NULL, 0 },
+    { "win_close", "close the window", NULL, 0 },
+    { "win_stow", "stow the window in the tray", NULL, 0 },
+    { "tray", "bring back a stowed window", NULL, 0 },
+    { "redraw", "repaint the screen", NULL, 0 },
+};
+
+const int optable_n_ops = N(optable_ops);
