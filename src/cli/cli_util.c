@@ -17,7 +17,16 @@ const char *cli_cmdline = "anamica";
 int
 cli_fail(const Err *e)
 {
-    fprintf(stderr, "anamica: %s\n", e->msg[0] ? e->msg : err_code_name(e->code));
+    /* a hostile file can put ESC or CR into a message that quotes it: keep
+     * the terminal safe by showing control bytes as '?' */
+    char msg[ERR_MSG_MAX];
+    snprintf(msg, sizeof msg, "%s", e->msg[0] ? e->msg : err_code_name(e->code));
+    for (char *c = msg; *c; c++) {
+        if ((unsigned char)*c < 0x20 || *c == 0x7f) {
+            *c = '?';
+        }
+    }
+    fprintf(stderr, "anamica: %s\n", msg);
     return e->code == ERR_USAGE ? CLI_USAGE : CLI_ERROR;
 }
 

@@ -140,6 +140,7 @@ CLI_COMMAND(slice, "an orthogonal slice (axial, coronal, sagittal) as PNG or six
     }
     if (!native) {
         if (zoom_square_pixels(&tmp, im, &e)) {
+            err_wrap(&e, "%s", in.paths[0]);
             rc = cli_fail(&e);
             goto done;
         }
