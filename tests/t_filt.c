@@ -264,6 +264,7 @@ sharpen_defs(void)
         }
         T_NEAR(img_get(l, 0, 0, 0), c / 25, 1e-3);
     }
+    img_free(o);
     T_EQ(filt_invgauss(&o, im, 1.2, INFINITY, &e), ERR_RANGE);
     T_EQ(filt_lowpass(&o, im, 4, &e), ERR_RANGE);
     T_CONTAINS(e.msg, "odd");

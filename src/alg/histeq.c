@@ -78,7 +78,8 @@ histeq_count_avx2(const HisteqMap *m)
     int32_t b[8];
     for (; i + 8 <= m->n; i += 8) {
         __m256 v = _mm256_loadu_ps(m->src + i);
-        __m256 in = _mm256_and_ps(_mm256_cmp_ps(v, lo, _CMP_GE_OQ), _mm256_cmp_ps(v, hi, _CMP_LE_OQ));
+        __m256 in = _mm256_and_ps(_mm256_cmp_ps(v, lo, _CMP_GE_OQ),
+                                  _mm256_cmp_ps(v, hi, _CMP_LE_OQ));
         __m256i k = _mm256_min_epi32(_mm256_cvttps_epi32(_mm256_mul_ps(_mm256_sub_ps(v, lo), sc)),
                                      last);
         k = _mm256_blendv_epi8(spare, k, _mm256_castps_si256(in));
@@ -104,7 +105,8 @@ histeq_apply_avx2(const HisteqMap *m)
     size_t i = 0;
     for (; i + 8 <= m->n; i += 8) {
         __m256 v = _mm256_loadu_ps(m->src + i);
-        __m256 in = _mm256_and_ps(_mm256_cmp_ps(v, lo, _CMP_GE_OQ), _mm256_cmp_ps(v, hi, _CMP_LE_OQ));
+        __m256 in = _mm256_and_ps(_mm256_cmp_ps(v, lo, _CMP_GE_OQ),
+                                  _mm256_cmp_ps(v, hi, _CMP_LE_OQ));
         __m256 t = _mm256_mul_ps(_mm256_sub_ps(v, lo), sc);
         __m256i k = _mm256_min_epi32(_mm256_cvttps_epi32(t), last);
         /* outside pixels read bin 0 (harmless) and keep their value below */

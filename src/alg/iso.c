@@ -687,7 +687,6 @@ iso_extract(Mesh *out, Vol *v, const IsoOpts *o, Progress *pg, Err *e)
     }
     int nx = c.n[0], ny = c.n[1], nz = c.n[2];
     if (nx < 2 || ny < 2 || nz < 2) {
-        progress_init(pg, 0);
         return ERR_OK;
     }
     c.d = vol_values(v, e);
@@ -702,7 +701,10 @@ iso_extract(Mesh *out, Vol *v, const IsoOpts *o, Progress *pg, Err *e)
     nt = nt > 256 ? 256 : nt;
     nt = nt > nl ? nl : nt;
     c.nslab = nt == 1 ? 1 : (4 * nt < nl ? 4 * nt : nl);
-    progress_init(pg, 2UL * (unsigned long)nl);
+    if (pg) {
+        /* the job owns done and cancel; an early cancel is kept */
+        atomic_store(&pg->total, 2UL * (unsigned long)nl);
+    }
 
     size_t nrow = (size_t)ny * nz, slice = (size_t)nx * ny;
     IsoWork *w = NULL;

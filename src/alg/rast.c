@@ -18,6 +18,10 @@
 #define RAST_THREADS_MAX 64
 #define RAST_NO_ID UINT32_MAX
 #define RAST_SPEC_N 2048
+/* Pixels of one band: its z and id buffers (8 bytes a pixel) fit a core's L2. */
+#ifndef RAST_BAND_PIXELS
+#define RAST_BAND_PIXELS ((size_t)48 * 1024)
+#endif
 
 enum { RV_OK = 0, RV_CLIP = 1, RV_BAD = 2 };
 
@@ -1018,19 +1022,22 @@ rast_render_depth(Img **rgb, Img **depth, const RastScene *sc, Progress *pg, Err
         double x = (double)(i > RAST_SPEC_N ? RAST_SPEC_N : i) / RAST_SPEC_N;
         c->spec_tab[i] = (float)(sh->specular * pow(x, sh->shininess));
     }
-    /* bands: a few per thread so that the busy middle rows spread out */
+    /* bands: a few per thread so that the busy middle rows spread out, and
+     * at most RAST_BAND_ROWS rows so that a band's z and id buffers stay in
+     * the core's cache (binning pays for itself on one thread too) */
     if (c->nthreads > c->h) {
         c->nthreads = c->h;
     }
-    if (c->nthreads <= 1) {
+    if (c->nthreads < 1) {
         c->nthreads = 1;
-        c->band_h = c->h;
-    } else {
-        int nb = c->nthreads * 6;
-        c->band_h = (c->h + nb - 1) / nb;
-        if (c->band_h < 8) {
-            c->band_h = 8;
-        }
+    }
+    int nb = c->nthreads > 1 ? c->nthreads * 6 : 1;
+    c->band_h = (c->h + nb - 1) / nb;
+    int rows_max = (int)(RAST_BAND_PIXELS / (size_t)c->w);
+    rows_max = rows_max < 8 ? 8 : rows_max;
+    c->band_h = c->band_h > rows_max ? rows_max : c->band_h;
+    if (c->band_h < 8) {
+        c->band_h = 8;
     }
     c->nbands = (c->h + c->band_h - 1) / c->band_h;
     if (pg) {

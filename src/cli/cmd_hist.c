@@ -159,7 +159,8 @@ CLI_COMMAND(hist, "histogram of a 2-D image or a rectangle of it, as numbers or 
             rc = cli_fail(&e);
             goto done;
         }
-        if (sixel ? out_sixel_write_path(out, pix, 64, &e) : out_png_write(out, pix, cli_cmdline, &e)) {
+        if (sixel ? out_sixel_write_path(out, pix, 64, &e)
+                  : out_png_write(out, pix, cli_cmdline, &e)) {
             rc = cli_fail(&e);
             goto done;
         }

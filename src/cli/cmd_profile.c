@@ -50,7 +50,8 @@ profile_plot_write(const char *path, const Pix *p)
         fprintf(stderr, "anamica: %s: a plot is written as .png, .six or - (sixel)\n", path);
         return CLI_USAGE;
     }
-    int rc = sixel ? out_sixel_write_path(path, p, 64, &e) : out_png_write(path, p, cli_cmdline, &e);
+    int rc = sixel ? out_sixel_write_path(path, p, 64, &e)
+                   : out_png_write(path, p, cli_cmdline, &e);
     return rc ? cli_fail(&e) : CLI_OK;
 }
 

@@ -633,7 +633,7 @@ menu_check_value(Parser *p, const MenuOp *op, const MenuOpField *f, const char *
     case MENU_FIELD_ROI:
         if (!menu_nums(v, f->kind == MENU_FIELD_POINT ? 2 : 4)) {
             menu_err(p, col, "field '%s' of '%s' takes %s, not '%.40s'", f->name, op->name,
-                     f->kind == MENU_FIELD_POINT ? "x,y" : "x,y,w,h", v);
+                     f->kind == MENU_FIELD_POINT ? "x,y" : "x0,y0,x1,y1", v);
             return false;
         }
         break;

@@ -49,7 +49,7 @@ typedef enum {
     MENU_FIELD_TEXT,     /* free text (an expression, a name) */
     MENU_FIELD_FILE,     /* a file name */
     MENU_FIELD_POINT,    /* a point picked on an image: "x,y" */
-    MENU_FIELD_ROI,      /* a rectangle picked on an image: "x,y,w,h" */
+    MENU_FIELD_ROI,      /* a rectangle picked on an image: "x0,y0,x1,y1" */
     MENU_FIELD_KIND_COUNT
 } MenuFieldKind;
 

@@ -34,11 +34,11 @@ static const MenuOpField f_level[] = {
     NUM("lo", -HUGE_MM, HUGE_MM, false, NULL, "value drawn black (custom)"),
     NUM("hi", -HUGE_MM, HUGE_MM, false, NULL, "value drawn white (custom)"),
 };
-static const MenuOpField f_zoom[] = {
-    NUM("factor", 0.125, 16, false, "2", "magnification (bilinear); below 1 shrinks"),
+static const MenuOpField f_view_zoom[] = {
+    NUM("factor", 0.125, 16, false, "2", "display magnification; below 1 shrinks"),
 };
 static const MenuOpField f_rotate[] = {
-    NUM("turns", 1, 3, true, "1", "quarter turns counter-clockwise"),
+    NUM("quarter-turns", -3, 3, true, "1", "quarter turns counter-clockwise (below 0: clockwise)"),
 };
 static const MenuOpField f_slice_step[] = {
     NUM("by", -1000, 1000, true, "1", "slices to move along the cut axis"),
@@ -61,8 +61,11 @@ static const MenuOpField f_filter[] = {
 static const MenuOpField f_calc[] = {
     TXT("expr", "b = a", "image algebra, e.g. 'b = a - gauss(a, 2)' (see doc/calc.md)"),
 };
+static const MenuOpField f_zoom[] = {
+    TXT("size", NULL, "WxH, the new size in pixels (bilinear resampling)"),
+};
 static const MenuOpField f_equalize[] = {
-    NUM("bins", 2, 65536, true, "256", "histogram bins"),
+    TXT("range", NULL, "LO:HI, the intensities to equalise (empty: min .. max)"),
 };
 static const MenuOpField f_window[] = {
     TXT("range", NULL, "LO:HI, the intensity window to keep and stretch"),
@@ -85,8 +88,10 @@ static const MenuOpField f_profile[] = {
     NUM("samples", 2, 100000, true, NULL, "samples along the line (empty: one per pixel)"),
 };
 static const MenuOpField f_hist[] = {
-    ROI("region", "the region counted (empty: the whole image)"),
-    NUM("bins", 2, 4096, true, "64", "histogram bins"),
+    ROI("rect", "only the pixels of this rectangle (empty: the whole image)"),
+    NUM("bins", 2, 4096, true, "64", "number of bins"),
+    TXT("range", NULL, "LO:HI, the binned range (empty: min .. max of the pixels)"),
+    CHO("log", "no|yes", "no", "yes: logarithmic count axis on the plot"),
 };
 
 /* ---- Surface ---- */
@@ -111,7 +116,7 @@ const MenuOp optable_ops[] = {
     { "slice", "an axial, coronal or sagittal slice", f_slice, N(f_slice) },
     { "slice_step", "the next or previous slice", f_slice_step, N(f_slice_step) },
     { "level", "window / level of the display", f_level, N(f_level) },
-    { "zoom", "magnify the image", f_zoom, N(f_zoom) },
+    { "view_zoom", "magnify the view", f_view_zoom, N(f_view_zoom) },
     { "rotate", "rotate the image by quarter turns", f_rotate, N(f_rotate) },
     { "move", "move the crosshair", f_move, N(f_move) },
     { "pick", "place a point at the crosshair", NULL, 0 },
@@ -120,6 +125,7 @@ const MenuOp optable_ops[] = {
     { "filter", "filter the image (gaussian, lowpass, sobel, ...)", f_filter, N(f_filter) },
     { "calc", "image algebra", f_calc, N(f_calc) },
     { "equalize", "histogram equalisation", f_equalize, N(f_equalize) },
+    { "zoom", "resample the image to a new size", f_zoom, N(f_zoom) },
     { "window", "keep an intensity window, stretched", f_window, N(f_window) },
     { "roi", "keep a region of interest", f_roi, N(f_roi) },
 

@@ -95,7 +95,8 @@ main(int argc, char **argv)
     for (int y = 0; y < 512; y++) {
         for (int x = 0; x < 512; x++) {
             double r = hypot(x - 256.0, y - 256.0);
-            *img_px(syn, x, y) = (float)(1000 * sin(r / 9.0) + 3.0 * ((x * 7919 + y * 104729) % 97));
+            double fine = (x * 7919 + y * 104729) % 97;
+            *img_px(syn, x, y) = (float)(1000 * sin(r / 9.0) + 3.0 * fine);
         }
     }
     snprintf(path, sizeof path, "%s/bench-filt-syn512.mha", argv[1]);

@@ -1,12 +1,15 @@
 /* bench_rast.c - timing of the surface rasteriser, for `make bench`.
  *
- *   bench_rast [--ply OUT.ply] [--png OUT.png] [--threads N,...] [--reps N]
+ *   bench_rast [--vol FILE --level L] [--ply OUT.ply] [--png OUT.png]
+ *              [--threads N,...] [--reps N] [--az A] [--el E]
  *
  * Renders a 1.3 M-triangle head-sized bumpy ellipsoid (a subdivided cube
- * projected outward, 1,306,800 triangles, vertex normals) at 800x600, Phong,
- * az 30, el 10, and prints "rast-800x600 bumpy-1.3M THREADS MEDIAN_MS" for
- * each thread count (median of warm runs after one cold run).  --ply writes
- * the mesh (binary PLY) so that the peer renders the very same triangles.
+ * projected outward, 1,306,800 triangles, vertex normals) -- or, with --vol,
+ * the isosurface of a scan at level L (iso_extract; ch2 at 40.5 is a real
+ * 1.3 M-triangle head) -- at 800x600, Phong, az 30, el 10, and prints
+ * "rast-800x600 INPUT THREADS MEDIAN_MS" for each thread count (median of
+ * warm runs after one cold run).  --ply writes the mesh (binary PLY) so that
+ * the peer renders the very same triangles.
  */
 #include <math.h>
 #include <stdio.h>
@@ -14,8 +17,10 @@
 #include <string.h>
 #include <time.h>
 
+#include "alg/iso.h"
 #include "alg/rast.h"
 #include "core/pix.h"
+#include "io/vio.h"
 #include "out/out_png.h"
 
 static double
@@ -151,7 +156,8 @@ write_ply(const Mesh *m, const char *path)
 int
 main(int argc, char **argv)
 {
-    const char *ply = NULL, *png = NULL, *threads = "1,2";
+    const char *ply = NULL, *png = NULL, *threads = "1,2", *vol = NULL;
+    double level = 40.5, az = 30, el = 10;
     int reps = 15;
     for (int i = 1; i + 1 < argc; i += 2) {
         if (!strcmp(argv[i], "--ply")) {
@@ -162,13 +168,38 @@ main(int argc, char **argv)
             threads = argv[i + 1];
         } else if (!strcmp(argv[i], "--reps")) {
             reps = atoi(argv[i + 1]);
+        } else if (!strcmp(argv[i], "--vol")) {
+            vol = argv[i + 1];
+        } else if (!strcmp(argv[i], "--level")) {
+            level = atof(argv[i + 1]);
+        } else if (!strcmp(argv[i], "--az")) {
+            az = atof(argv[i + 1]);
+        } else if (!strcmp(argv[i], "--el")) {
+            el = atof(argv[i + 1]);
         }
     }
     if (reps < 1 || reps > 1000) {
         reps = 15;
     }
     Mesh m;
-    make_mesh(&m, 330);
+    char input[300];
+    if (vol) {
+        Err e;
+        Vol *v;
+        IsoOpts o;
+        iso_opts_default(&o);
+        o.level = level;
+        mesh_init(&m);
+        if (vio_read(&v, vol, NULL, &e) || iso_extract(&m, v, &o, NULL, &e)) {
+            die(&e);
+        }
+        vol_unref(v);
+        const char *b = strrchr(vol, '/');
+        snprintf(input, sizeof input, "%s@%g-%.2fM", b ? b + 1 : vol, level, m.n_tri / 1e6);
+    } else {
+        make_mesh(&m, 330);
+        snprintf(input, sizeof input, "bumpy-%.1fM", m.n_tri / 1e6);
+    }
     if (ply) {
         write_ply(&m, ply);
     }
@@ -179,8 +210,8 @@ main(int argc, char **argv)
     s.n_meshes = 1;
     s.view.w = 800;
     s.view.h = 600;
-    s.view.az = 30;
-    s.view.el = 10;
+    s.view.az = az;
+    s.view.el = el;
     const char *p = threads;
     while (*p) {
         int th = atoi(p);
@@ -209,7 +240,7 @@ main(int argc, char **argv)
             img_free(im);
         }
         qsort(t, (size_t)reps, sizeof *t, cmp_d);
-        printf("rast-800x600 bumpy-%.1fM %d %.2f\n", m.n_tri / 1e6, th, t[reps / 2]);
+        printf("rast-800x600 %s %d %.2f\n", input, th, t[reps / 2]);
         fflush(stdout);
         while (*p && *p != ',') {
             p++;

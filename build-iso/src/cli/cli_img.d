@@ -1,0 +1,22 @@
+build-iso/src/cli/cli_img.o: src/cli/cli_img.c src/cli/../alg/oslice.h \
+ src/cli/../alg/../core/err.h src/cli/../alg/../core/img.h \
+ src/cli/../alg/../core/err.h src/cli/../alg/../core/vol.h \
+ src/cli/../alg/../core/mat.h src/cli/cli.h src/cli/../core/err.h \
+ src/cli/../core/img.h src/cli/../core/vol.h src/cli/../io/vio.h \
+ src/cli/../io/../core/err.h src/cli/../io/../core/img.h \
+ src/cli/../io/../core/vol.h src/cli/../io/raw.h
+src/cli/../alg/oslice.h:
+src/cli/../alg/../core/err.h:
+src/cli/../alg/../core/img.h:
+src/cli/../alg/../core/err.h:
+src/cli/../alg/../core/vol.h:
+src/cli/../alg/../core/mat.h:
+src/cli/cli.h:
+src/cli/../core/err.h:
+src/cli/../core/img.h:
+src/cli/../core/vol.h:
+src/cli/../io/vio.h:
+src/cli/../io/../core/err.h:
+src/cli/../io/../core/img.h:
+src/cli/../io/../core/vol.h:
+src/cli/../io/raw.h:

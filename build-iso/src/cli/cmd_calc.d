@@ -1,0 +1,24 @@
+build-iso/src/cli/cmd_calc.o: src/cli/cmd_calc.c src/cli/../alg/calc.h \
+ src/cli/../alg/../core/err.h src/cli/../alg/../core/img.h \
+ src/cli/../alg/../core/err.h src/cli/../alg/pctl.h \
+ src/cli/../alg/../core/vol.h src/cli/../alg/../core/mat.h src/cli/cli.h \
+ src/cli/../core/err.h src/cli/../core/img.h src/cli/../core/vol.h \
+ src/cli/../io/vio.h src/cli/../io/../core/err.h \
+ src/cli/../io/../core/img.h src/cli/../io/../core/vol.h \
+ src/cli/../io/raw.h
+src/cli/../alg/calc.h:
+src/cli/../alg/../core/err.h:
+src/cli/../alg/../core/img.h:
+src/cli/../alg/../core/err.h:
+src/cli/../alg/pctl.h:
+src/cli/../alg/../core/vol.h:
+src/cli/../alg/../core/mat.h:
+src/cli/cli.h:
+src/cli/../core/err.h:
+src/cli/../core/img.h:
+src/cli/../core/vol.h:
+src/cli/../io/vio.h:
+src/cli/../io/../core/err.h:
+src/cli/../io/../core/img.h:
+src/cli/../io/../core/vol.h:
+src/cli/../io/raw.h:

@@ -1,0 +1,16 @@
+build-iso/src/cli/cmd_convert.o: src/cli/cmd_convert.c src/cli/cli.h \
+ src/cli/../core/err.h src/cli/../core/img.h src/cli/../core/err.h \
+ src/cli/../core/vol.h src/cli/../core/mat.h src/cli/../io/vio.h \
+ src/cli/../io/../core/err.h src/cli/../io/../core/img.h \
+ src/cli/../io/../core/vol.h src/cli/../io/raw.h
+src/cli/cli.h:
+src/cli/../core/err.h:
+src/cli/../core/img.h:
+src/cli/../core/err.h:
+src/cli/../core/vol.h:
+src/cli/../core/mat.h:
+src/cli/../io/vio.h:
+src/cli/../io/../core/err.h:
+src/cli/../io/../core/img.h:
+src/cli/../io/../core/vol.h:
+src/cli/../io/raw.h:

@@ -1,0 +1,25 @@
+build-iso/src/cli/cmd_info.o: src/cli/cmd_info.c src/cli/../alg/oslice.h \
+ src/cli/../alg/../core/err.h src/cli/../alg/../core/img.h \
+ src/cli/../alg/../core/err.h src/cli/../alg/../core/vol.h \
+ src/cli/../alg/../core/mat.h src/cli/../core/orient.h \
+ src/cli/../core/mat.h src/cli/cli.h src/cli/../core/err.h \
+ src/cli/../core/img.h src/cli/../core/vol.h src/cli/../io/vio.h \
+ src/cli/../io/../core/err.h src/cli/../io/../core/img.h \
+ src/cli/../io/../core/vol.h src/cli/../io/raw.h
+src/cli/../alg/oslice.h:
+src/cli/../alg/../core/err.h:
+src/cli/../alg/../core/img.h:
+src/cli/../alg/../core/err.h:
+src/cli/../alg/../core/vol.h:
+src/cli/../alg/../core/mat.h:
+src/cli/../core/orient.h:
+src/cli/../core/mat.h:
+src/cli/cli.h:
+src/cli/../core/err.h:
+src/cli/../core/img.h:
+src/cli/../core/vol.h:
+src/cli/../io/vio.h:
+src/cli/../io/../core/err.h:
+src/cli/../io/../core/img.h:
+src/cli/../io/../core/vol.h:
+src/cli/../io/raw.h:

@@ -1,0 +1,28 @@
+build-iso/src/cli/cmd_slice.o: src/cli/cmd_slice.c \
+ src/cli/../alg/oslice.h src/cli/../alg/../core/err.h \
+ src/cli/../alg/../core/img.h src/cli/../alg/../core/err.h \
+ src/cli/../alg/../core/vol.h src/cli/../alg/../core/mat.h \
+ src/cli/../alg/pctl.h src/cli/../alg/zoom.h src/cli/../core/alloc.h \
+ src/cli/../core/err.h src/cli/cli.h src/cli/../core/err.h \
+ src/cli/../core/img.h src/cli/../core/vol.h src/cli/../io/vio.h \
+ src/cli/../io/../core/err.h src/cli/../io/../core/img.h \
+ src/cli/../io/../core/vol.h src/cli/../io/raw.h
+src/cli/../alg/oslice.h:
+src/cli/../alg/../core/err.h:
+src/cli/../alg/../core/img.h:
+src/cli/../alg/../core/err.h:
+src/cli/../alg/../core/vol.h:
+src/cli/../alg/../core/mat.h:
+src/cli/../alg/pctl.h:
+src/cli/../alg/zoom.h:
+src/cli/../core/alloc.h:
+src/cli/../core/err.h:
+src/cli/cli.h:
+src/cli/../core/err.h:
+src/cli/../core/img.h:
+src/cli/../core/vol.h:
+src/cli/../io/vio.h:
+src/cli/../io/../core/err.h:
+src/cli/../io/../core/img.h:
+src/cli/../io/../core/vol.h:
+src/cli/../io/raw.h:

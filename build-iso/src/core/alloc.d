@@ -1,0 +1,4 @@
+build-iso/src/core/alloc.o: src/core/alloc.c src/core/alloc.h \
+ src/core/err.h
+src/core/alloc.h:
+src/core/err.h:

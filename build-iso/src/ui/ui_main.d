@@ -1,0 +1,34 @@
+build-iso/src/ui/ui_main.o: src/ui/ui_main.c src/ui/../alg/oslice.h \
+ src/ui/../alg/../core/err.h src/ui/../alg/../core/img.h \
+ src/ui/../alg/../core/err.h src/ui/../alg/../core/vol.h \
+ src/ui/../alg/../core/mat.h src/ui/../alg/pctl.h src/ui/../core/orient.h \
+ src/ui/../core/mat.h src/ui/../io/vio.h src/ui/../io/../core/err.h \
+ src/ui/../io/../core/img.h src/ui/../io/../core/vol.h src/ui/../io/raw.h \
+ src/ui/../out/out_png.h src/ui/../out/../core/err.h \
+ src/ui/../out/../core/pix.h src/ui/../out/../core/err.h \
+ src/ui/../out/../core/img.h src/ui/ui.h src/ui/../core/img.h \
+ src/ui/../core/pix.h src/ui/../core/vol.h src/ui/../out/term.h
+src/ui/../alg/oslice.h:
+src/ui/../alg/../core/err.h:
+src/ui/../alg/../core/img.h:
+src/ui/../alg/../core/err.h:
+src/ui/../alg/../core/vol.h:
+src/ui/../alg/../core/mat.h:
+src/ui/../alg/pctl.h:
+src/ui/../core/orient.h:
+src/ui/../core/mat.h:
+src/ui/../io/vio.h:
+src/ui/../io/../core/err.h:
+src/ui/../io/../core/img.h:
+src/ui/../io/../core/vol.h:
+src/ui/../io/raw.h:
+src/ui/../out/out_png.h:
+src/ui/../out/../core/err.h:
+src/ui/../out/../core/pix.h:
+src/ui/../out/../core/err.h:
+src/ui/../out/../core/img.h:
+src/ui/ui.h:
+src/ui/../core/img.h:
+src/ui/../core/pix.h:
+src/ui/../core/vol.h:
+src/ui/../out/term.h:
