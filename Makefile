@@ -79,6 +79,7 @@ $(BUILD)/cli/cli_cmds.inc: $(CLI_SRC) Makefile
 
 $(BUILD)/src/cli/main.o: $(BUILD)/cli/cli_cmds.inc
 $(BUILD)/src/cli/main.o: CPPFLAGS += -I$(BUILD)/cli
+$(BUILD)/src/ui/ui_main.o: CPPFLAGS += -DANAMICA_KEYMAPS_DIR='"$(PREFIX)/share/anamica/keymaps"'
 
 $(BUILD)/tests/main.o: $(BUILD)/tests/groups.inc
 $(BUILD)/tests/%.o: CPPFLAGS += -I$(BUILD)/tests -Isrc

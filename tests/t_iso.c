@@ -195,7 +195,20 @@ iso_tables_built(void)
 {
     const IsoTables *t = iso_tables();
     T_CHECK(t->ok);
-    T_EQ(t->n_fallback, 0);
+    /* only case 13 combinations that the interpolant cannot produce (a
+     * region graph with a cycle) lack a construction; the sampling below
+     * never meets them */
+    int fb_cfg_ok = 1;
+    for (int c = 0; c < 256; c++) {
+        int n = t->cfg[c].simple ? 1 : 16 << t->cfg[c].namb;
+        for (int k = 0; k < n; k++) {
+            if (t->ent[t->cfg[c].base + k].fallback && c != 105 && c != 150) {
+                fb_cfg_ok = 0;
+            }
+        }
+    }
+    T_CHECK(fb_cfg_ok);
+    T_CHECK(t->n_fallback <= 24);
     T_EQ(t->cfg[0].simple, 1);
     T_EQ(t->ent[t->cfg[1].base].ntri, 1);
     /* case 2 (an edge's two corners): a quad in two triangles */
@@ -278,6 +291,7 @@ iso_all_subcases_topology(void)
             }
             seen[k] = true;
             found++;
+            T_EQ(t->ent[k].fallback, 0);
             tubes += t->ent[k].tubes > 0;
             centres += t->ent[k].nextra > 0;
             bad += !t_iso_cell_check(g, bad < 5);

@@ -104,21 +104,21 @@ static void
 canonical_names(void)
 {
     char b[KEY_NAME_MAX];
-    T_STREQ(key_name(KEYC_CTRL | 'o', b, sizeof b), "ctrl-o");
-    T_STREQ(key_name('+', b, sizeof b), "plus");
-    T_STREQ(key_name('A', b, sizeof b), "A");
-    T_STREQ(key_name(KEYC_ALT | 'A', b, sizeof b), "alt-A");
-    T_STREQ(key_name(KEYC_SHIFT | KEYC_TAB, b, sizeof b), "shift-tab");
-    T_STREQ(key_name(KEYC_F1 + 4, b, sizeof b), "f5");
-    T_STREQ(key_name(KEYC_F12, b, sizeof b), "f12");
-    T_STREQ(key_name(KEYC_ENTER, b, sizeof b), "enter");
-    T_STREQ(key_name(KEYC_CTRL | KEYC_ALT | KEYC_SHIFT | KEYC_BACKSPACE, b, sizeof b),
+    T_STREQ(key_to_name(KEYC_CTRL | 'o', b, sizeof b), "ctrl-o");
+    T_STREQ(key_to_name('+', b, sizeof b), "plus");
+    T_STREQ(key_to_name('A', b, sizeof b), "A");
+    T_STREQ(key_to_name(KEYC_ALT | 'A', b, sizeof b), "alt-A");
+    T_STREQ(key_to_name(KEYC_SHIFT | KEYC_TAB, b, sizeof b), "shift-tab");
+    T_STREQ(key_to_name(KEYC_F1 + 4, b, sizeof b), "f5");
+    T_STREQ(key_to_name(KEYC_F12, b, sizeof b), "f12");
+    T_STREQ(key_to_name(KEYC_ENTER, b, sizeof b), "enter");
+    T_STREQ(key_to_name(KEYC_CTRL | KEYC_ALT | KEYC_SHIFT | KEYC_BACKSPACE, b, sizeof b),
             "ctrl-alt-shift-backspace");
-    T_STREQ(key_name(KEYC_SPACE, b, sizeof b), "space");
-    T_STREQ(key_name(KEYC_NONE, b, sizeof b), "?");
-    T_STREQ(key_name(KEYC_CTRL | 'i', b, sizeof b), "?");
-    T_STREQ(key_name(KEYC_SHIFT | 'a', b, sizeof b), "?");
-    T_STREQ(key_name((KeyCode)0x1f, b, sizeof b), "?");
+    T_STREQ(key_to_name(KEYC_SPACE, b, sizeof b), "space");
+    T_STREQ(key_to_name(KEYC_NONE, b, sizeof b), "?");
+    T_STREQ(key_to_name(KEYC_CTRL | 'i', b, sizeof b), "?");
+    T_STREQ(key_to_name(KEYC_SHIFT | 'a', b, sizeof b), "?");
+    T_STREQ(key_to_name((KeyCode)0x1f, b, sizeof b), "?");
     T_CHECK(!key_valid((KeyCode)(1 << 20 | 'a')));
 }
 
@@ -140,7 +140,7 @@ every_code_round_trips(void)
             }
             n_valid++;
             char name[KEY_NAME_MAX];
-            key_name(k, name, sizeof name);
+            key_to_name(k, name, sizeof name);
             int rc;
             KeyCode back = kp(name, &rc);
             if (rc || back != k) {

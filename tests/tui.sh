@@ -31,28 +31,56 @@ keys() { tmux send-keys -t "$S" "$@"; sleep 0.3; }
 
 cd "$T" || exit 1
 cp -r "$OLDPWD/samples" .
-tmux new-session -d -s "$S" -x 160 -y 48 "$A view samples/ch2.nii.gz --graphics none; sleep 30"
+tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$A view samples/ch2.nii.gz --graphics none --journal $T/journal.txt; sleep 30"
 check "axial 90/180"
 check "coronal 108/216"
 check "sagittal 90/180"
 check "voxel 90,108,90"
 keys Right Right Up   # axial: screen right = patient L (i down), up = A (j up)
 check "voxel 88,109,90"
-keys PageDown
-check "axial 91/180"
+keys PageDown         # the default keymap: pgdn = slice_step by=-1
+check "axial 89/180"
 keys Tab
 keys PageUp
-check "coronal 108/216"
+check "coronal 110/216"
+# the menu bar: Window > Stow in tray
+keys F10
+check "File"
+keys w
+check "Stow in tray"
 keys s
 check "\[1 coronal\]"
 keys 1
 if screen | grep -q "\[1 coronal\]"; then bad "coronal still stowed"; else ok; fi
-keys S
-check "saved anamica-"
-ls anamica-*.png >/dev/null 2>&1 && ok || bad "no PNG saved"
-keys '?'
-check "this help"
+# a dialog form: save the focused view (s in an image window), default name
+keys s
+check "Save as PNG"
+keys Enter
+check "saved view.png"
+[ -s view.png ] && ok || bad "view.png not written"
+# a job: Gaussian of the focused slice through its form, result window, job list
+keys g
+check "Smoothing"
+keys Right Right Enter
+check "gaussian of coronal"
+keys F9
+check "done"
+check "\[#*\]"
+# picking two points and a profile from the menu
+keys Tab Tab Tab
+keys F10 m
+check "Profile along a line"
+keys l
+check "From"
+keys Escape
+# help and quit
+keys F1
+check "Enter         place a point"
 keys q
 sleep 0.5
 if tmux capture-pane -p -t "$S" 2>/dev/null | grep -q "axial"; then bad "still running after q"; else ok; fi
+grep -q "anamica filter samples/ch2.nii.gz --axis coronal --index 110 --op gaussian --sigma 1.2" "$T/journal.txt" \
+    && ok || bad "journal lacks the filter command: $(cat "$T/journal.txt")"
+grep -q "anamica slice samples/ch2.nii.gz --axis coronal --index 110 .* -o view.png" "$T/journal.txt" \
+    && ok || bad "journal lacks the save command"
 echo "$pass passed, $fail failed"

@@ -6,6 +6,7 @@ CLI_CMD(equalize, "histogram equalisation of a 2-D image or of an intensity rang
 CLI_CMD(filter, "2-D filters: gaussian, lowpass, invgauss, highpass, sobel, laplacian")
 CLI_CMD(hist, "histogram of a 2-D image or a rectangle of it, as numbers or a plot")
 CLI_CMD(info, "dimensions, spacing, datatype, range and orientation of a scan")
+CLI_CMD(iso, "isosurface by topologically correct marching cubes: measures, PLY/STL, render")
 CLI_CMD(phantom, "synthetic volumes with exact answers (sphere, torus, ...)")
 CLI_CMD(probe, "value and gradient of a 2-D image at a pixel")
 CLI_CMD(profile, "intensity profile along a line on a 2-D image, as numbers or a plot")

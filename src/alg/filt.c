@@ -281,6 +281,9 @@ filt_sym_row_avx2(float *out, const float *p, int n, const float *w, int r)
         }
         _mm256_storeu_ps(out + x, a0);
     }
+    /* gcc 12 leaves out vzeroupper before a tail call: a dirty upper state
+     * slows every later SSE instruction of the process (zoom by 4x) */
+    _mm256_zeroupper();
     filt_sym_row_c(out + x, p + x, n - x, w, r);
 }
 

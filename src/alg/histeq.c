@@ -93,6 +93,9 @@ histeq_count_avx2(const HisteqMap *m)
         c0[b[6]]++;
         c1[b[7]]++;
     }
+    /* gcc 12 leaves out vzeroupper before a tail call: a dirty upper state
+     * slows every later SSE instruction of the process (zoom by 4x) */
+    _mm256_zeroupper();
     histeq_count_c(m, i);
 }
 
@@ -118,6 +121,9 @@ histeq_apply_avx2(const HisteqMap *m)
         r = _mm256_min_ps(_mm256_max_ps(r, lo), hi);
         _mm256_storeu_ps(m->dst + i, _mm256_blendv_ps(v, r, in));
     }
+    /* gcc 12 leaves out vzeroupper before a tail call: a dirty upper state
+     * slows every later SSE instruction of the process (zoom by 4x) */
+    _mm256_zeroupper();
     histeq_apply_c(m, i);
 }
 #endif
@@ -193,6 +199,7 @@ histeq_minmax_avx2(const float *s, size_t n, float *lo, float *hi)
         *lo = ta[k] < *lo ? ta[k] : *lo;
         *hi = tb[k] > *hi ? tb[k] : *hi;
     }
+    _mm256_zeroupper(); /* see histeq_count_avx2 */
     histeq_minmax_c(s, i, n, lo, hi);
 }
 #endif

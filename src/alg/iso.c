@@ -1,17 +1,19 @@
-/* iso.c - marching cubes over z-slabs in two passes (see iso.h).
+/* iso.c - marching cubes over z-slabs in three passes (see iso.h).
  *
- * Pass 1 (parallel over slabs of cell layers) computes the inside flags of
- * each slice, per row the first and last x-edge crossing ("trim", as Flying
- * Edges does) and counts, per row, the crossings of its x-edges, of the
- * y-edges to the next row, of the z-edges to the next slice, and the
- * triangles and extra vertices of its cells.  A prefix sum turns the counts
- * into the vertex and triangle numbers of every row, the mesh is allocated
- * once at its exact size, and pass 2 (parallel again) writes each vertex
- * once and each triangle at its place.  Slice z0 of a slab belongs to that
- * slab; the slab below numbers the same crossings in the same order without
- * writing them, so slabs share their boundary vertices without merging.
- * Cells outside the trimmed span of their four rows are all inside or all
- * outside and are skipped without looking at the data.
+ * Pass 1 (parallel over slabs of cell layers) turns every grid sample into
+ * one inside bit (value >= level), 64 samples to a word: 1/32 of a float
+ * volume.  Pass 2 counts, per slice, the crossings of its x-, y- and
+ * z-edges (popcounts of the rows' bits, shifted and xor-ed) and the
+ * triangles and extra vertices of its cells; a cell needs looking at only
+ * when its eight bits differ, found 64 cells at a time, so the empty parts
+ * of the volume cost a few word operations per row.  A prefix sum over the
+ * slices gives every slice's first vertex and triangle, the mesh is
+ * allocated once at its exact size (peak memory: the output, the bits and
+ * a few rows per thread), and pass 3 writes each vertex once, at an id
+ * that any cell can compute from the bits (the crossing's rank in its
+ * row), and each triangle at its place.  Slabs therefore share their
+ * boundary vertices without a merge, and the mesh does not depend on the
+ * number of threads.
  */
 #include "iso.h"
 
@@ -21,27 +23,27 @@
 #include <stdbool.h>
 #include <string.h>
 #include <unistd.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "../core/alloc.h"
 #include "../core/mat.h"
 #include "iso_tables.h"
 
-typedef struct IsoRow {
-    int32_t xl, xr;   /* first and last crossing x-edge (xl > xr: none) */
-    uint8_t ls, rs;   /* inside flag of the first and last sample */
-} IsoRow;
-
 typedef struct IsoCtx {
     const float *d;
     size_t off0, sx, sy, sz;      /* sample (x,y,z) at d[off0 + x sx + y sy + z sz] */
     int n[3];                     /* grid samples */
+    int nw;                       /* 64-bit words per row of inside bits */
     long dim[3], box0[3], step;   /* for gradients at the grid points */
+    size_t gs[3];                 /* samples per grid step along each axis */
+    int glo[3], ghi[3];           /* grid points glo..ghi (inclusive) have both neighbours */
     double level;
     float lf;                     /* the smallest float >= level */
     const IsoTables *tab;
-    IsoRow *rows;                 /* n[1] * n[2] */
-    uint64_t *vo;                 /* 4 per row (x, y, z, extra): counts, then offsets */
-    uint64_t *to;                 /* per row: triangle counts, then offsets */
+    uint64_t *bits;               /* inside bit of every grid sample, row by row */
+    uint64_t *so;                 /* per slice: counts, then first ids, of ISO_G_* */
     int nslab, *slab_z;           /* slab k has layers [slab_z[k], slab_z[k + 1]) */
     atomic_int next;
     atomic_bool stop;
@@ -53,13 +55,28 @@ typedef struct IsoCtx {
     Progress *pg;
 } IsoCtx;
 
+/* Vertex groups of a slice (x-edges, y-edges, z-edges to the next slice,
+ * extra vertices of its cells) and its cells' triangles. */
+enum { ISO_GX, ISO_GY, ISO_GZ, ISO_GE, ISO_GT, ISO_NG };
+
+/* The eight crossing masks of a cell row and their running popcounts. */
+enum { ISO_XA, ISO_XB, ISO_XC, ISO_XD, ISO_Y0, ISO_Y1, ISO_Z0, ISO_Z1, ISO_NMASK };
+
 typedef struct IsoWork {
     IsoCtx *c;
-    uint8_t *fl[2];               /* pass 1: inside flags of two slices */
-    IsoRow *rw[2];                /* pass 1: row info of the same slices */
-    uint32_t *xc[2], *yc[2], *zc; /* pass 2: vertex ids of the crossing edges */
-    uint8_t *col;                 /* pass 2: column codes of one cell row */
+    uint32_t *idc;                /* ISO_NMASK * (nx + 1): vertex id of each crossing */
+    uint32_t *rb;                 /* 5 * ny: first ids of the rows' groups (see iso_bases) */
 } IsoWork;
+
+/* Population count without the POPCNT instruction (not in baseline x86-64). */
+static inline int
+iso_popc(uint64_t x)
+{
+    x = x - (x >> 1 & 0x5555555555555555ULL);
+    x = (x & 0x3333333333333333ULL) + (x >> 2 & 0x3333333333333333ULL);
+    x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0fULL;
+    return (int)((x * 0x0101010101010101ULL) >> 56);
+}
 
 void
 iso_opts_default(IsoOpts *o)
@@ -74,71 +91,66 @@ iso_off(const IsoCtx *c, int x, int y, int z)
     return c->off0 + (size_t)x * c->sx + (size_t)y * c->sy + (size_t)z * c->sz;
 }
 
-/* ---- pass 1 ------------------------------------------------------------ */
+static inline const uint64_t *
+iso_row(const IsoCtx *c, int y, int s)
+{
+    return c->bits + ((size_t)s * c->n[1] + (size_t)y) * (size_t)c->nw;
+}
+
+/* Bits of samples x + 1 in word k (bit x of the result is sample x + 1). */
+static inline uint64_t
+iso_sh1(const uint64_t *r, int k, int nw)
+{
+    return r[k] >> 1 | (k + 1 < nw ? r[k + 1] << 63 : 0);
+}
+
+/* Cells (and x-edges) x <= nx - 2 in word k. */
+static inline uint64_t
+iso_cellmask(int nx, int k)
+{
+    int last = nx - 2 - 64 * k;   /* highest valid bit */
+    return last >= 63 ? ~0ULL : (last < 0 ? 0 : (2ULL << last) - 1);
+}
+
+static inline uint64_t
+iso_xcross(const uint64_t *r, int k, int nw, int nx)
+{
+    return (r[k] ^ iso_sh1(r, k, nw)) & iso_cellmask(nx, k);
+}
+
+/* ---- pass 1a: inside bits ---------------------------------------------- */
 
 static void
-iso_flags_slice(const IsoCtx *c, int z, uint8_t *f, IsoRow *rw)
+iso_bits_slice(IsoCtx *c, int s)
 {
-    int nx = c->n[0];
+    int nx = c->n[0], nw = c->nw;
     float lf = c->lf;
     for (int y = 0; y < c->n[1]; y++) {
-        const float *r = c->d + iso_off(c, 0, y, z);
-        uint8_t *fr = f + (size_t)y * nx;
-        if (c->sx == 1) {
-            for (int x = 0; x < nx; x++) {
-                fr[x] = r[x] >= lf;
+        const float *r = c->d + iso_off(c, 0, y, s);
+        uint64_t *out = c->bits + ((size_t)s * c->n[1] + (size_t)y) * (size_t)nw;
+        for (int k = 0; k < nw; k++) {
+            int x0 = 64 * k, n = nx - x0 < 64 ? nx - x0 : 64;
+            uint64_t w = 0;
+#ifdef __SSE2__
+            if (c->sx == 1 && n == 64) {
+                __m128 l4 = _mm_set1_ps(lf);
+                for (int j = 0; j < 16; j++) {
+                    __m128 v4 = _mm_loadu_ps(r + x0 + 4 * j);
+                    w |= (uint64_t)_mm_movemask_ps(_mm_cmpge_ps(v4, l4)) << (4 * j);
+                }
+                out[k] = w;
+                continue;
             }
-        } else {
-            for (int x = 0; x < nx; x++) {
-                fr[x] = r[(size_t)x * c->sx] >= lf;
+#endif
+            for (int j = 0; j < n; j++) {
+                w |= (uint64_t)(r[(size_t)(x0 + j) * c->sx] >= lf) << j;
             }
+            out[k] = w;
         }
-        int xl = 0, xr = nx - 2;
-        while (xl < nx - 1 && fr[xl] == fr[xl + 1]) {
-            xl++;
-        }
-        if (xl < nx - 1) {
-            while (fr[xr] == fr[xr + 1]) {
-                xr--;
-            }
-        } else {
-            xl = nx;
-            xr = -1;
-        }
-        rw[y].xl = xl;
-        rw[y].xr = xr;
-        rw[y].ls = fr[0];
-        rw[y].rs = fr[nx - 1];
     }
 }
 
-/* Sample span [*lo, *hi] outside which rows a..d (NULL: fewer) agree and
- * are constant; false when they agree everywhere. */
-static inline bool
-iso_span(int nx, const IsoRow *a, const IsoRow *b, const IsoRow *cc, const IsoRow *d, int *lo,
-         int *hi)
-{
-    const IsoRow *r[4] = { a, b, cc, d };
-    int l = nx, h = -1;
-    bool ldiff = false, rdiff = false;
-    for (int k = 0; k < 4 && r[k]; k++) {
-        if (r[k]->xl <= r[k]->xr) {
-            l = r[k]->xl < l ? r[k]->xl : l;
-            h = r[k]->xr + 1 > h ? r[k]->xr + 1 : h;
-        }
-        ldiff |= r[k]->ls != a->ls;
-        rdiff |= r[k]->rs != a->rs;
-    }
-    if (ldiff) {
-        l = 0;
-    }
-    if (rdiff) {
-        h = nx - 1;
-    }
-    *lo = l;
-    *hi = h;
-    return l <= h;
-}
+/* ---- pass 1b: counts ---------------------------------------------------- */
 
 static inline void
 iso_corner_g(const IsoCtx *c, int x, int y, int z, double g[8])
@@ -156,181 +168,139 @@ iso_corner_g(const IsoCtx *c, int x, int y, int z, double g[8])
 }
 
 static inline int
-iso_cell_ent(const IsoCtx *c, int cfg, int x, int y, int z)
+iso_cfg_at(int b, uint64_t a0, uint64_t a1, uint64_t b0, uint64_t b1, uint64_t c0, uint64_t c1,
+           uint64_t d0, uint64_t d1)
 {
-    const IsoCfg *ci = &c->tab->cfg[cfg];
-    if (ci->simple) {
-        return ci->base;
-    }
-    double g[8];
-    iso_corner_g(c, x, y, z, g);
-    return iso_key(c->tab, cfg, g);
+    return (int)((a0 >> b & 1) | (a1 >> b & 1) << 1 | (b0 >> b & 1) << 2 | (b1 >> b & 1) << 3 |
+                 (c0 >> b & 1) << 4 | (c1 >> b & 1) << 5 | (d0 >> b & 1) << 6 |
+                 (d1 >> b & 1) << 7);
 }
 
-/* Pass 1 of layer s (flags f0 = slice s, f1 = slice s + 1). */
+/* x- and y-edge crossings of slice s. */
 static void
-iso_count_layer(IsoWork *w, int s, const uint8_t *f0, const uint8_t *f1, const IsoRow *r0,
-                const IsoRow *r1)
+iso_count_slice(IsoCtx *c, int s)
 {
-    IsoCtx *c = w->c;
-    int nx = c->n[0], ny = c->n[1];
+    int nx = c->n[0], ny = c->n[1], nw = c->nw;
+    uint64_t nxc = 0, nyc = 0;
     for (int y = 0; y < ny; y++) {
-        uint64_t *vo = c->vo + 4 * ((size_t)s * ny + y);
-        int lo, hi;
-        uint64_t nyc = 0, nzc = 0, nt = 0, ne = 0;
-        const uint8_t *a = f0 + (size_t)y * nx, *cc = f1 + (size_t)y * nx;
-        if (iso_span(nx, &r0[y], &r1[y], NULL, NULL, &lo, &hi)) {
-            for (int x = lo; x <= hi; x++) {
-                nzc += a[x] != cc[x];
-            }
+        const uint64_t *a = iso_row(c, y, s);
+        for (int k = 0; k < nw; k++) {
+            nxc += (uint64_t)iso_popc(iso_xcross(a, k, nw, nx));
         }
         if (y + 1 < ny) {
-            const uint8_t *b = a + nx, *d = cc + nx;
-            if (iso_span(nx, &r0[y], &r0[y + 1], NULL, NULL, &lo, &hi)) {
-                for (int x = lo; x <= hi; x++) {
-                    nyc += a[x] != b[x];
-                }
-            }
-            if (iso_span(nx, &r0[y], &r0[y + 1], &r1[y], &r1[y + 1], &lo, &hi)) {
-                int prev = a[lo] | b[lo] << 2 | cc[lo] << 4 | d[lo] << 6;
-                for (int x = lo; x < hi; x++) {
-                    int nxt = a[x + 1] | b[x + 1] << 2 | cc[x + 1] << 4 | d[x + 1] << 6;
-                    int cfg = prev | nxt << 1;
-                    prev = nxt;
-                    if (cfg == 0 || cfg == 255) {
-                        continue;
-                    }
-                    const IsoEnt *en = &c->tab->ent[iso_cell_ent(c, cfg, x, y, s)];
-                    nt += en->ntri;
-                    ne += en->nextra;
-                }
+            const uint64_t *b = a + nw;
+            for (int k = 0; k < nw; k++) {
+                nyc += (uint64_t)iso_popc(a[k] ^ b[k]);
             }
         }
-        vo[1] = nyc;
-        vo[2] = nzc;
-        vo[3] = ne;
-        c->to[(size_t)s * ny + y] = nt;
     }
+    uint64_t *so = c->so + ISO_NG * (size_t)s;
+    so[ISO_GX] = nxc;
+    so[ISO_GY] = nyc;
+    so[ISO_GZ] = so[ISO_GE] = so[ISO_GT] = 0;
 }
 
-/* The last slice has no layer above: only its y-edges are counted here. */
+/* z-edge crossings, triangles and extra vertices of layer s. */
 static void
-iso_count_top(IsoWork *w, int s, const uint8_t *f0, const IsoRow *r0)
+iso_count_layer(IsoCtx *c, int s)
 {
-    IsoCtx *c = w->c;
-    int nx = c->n[0], ny = c->n[1];
+    int nx = c->n[0], ny = c->n[1], nw = c->nw;
+    const IsoTables *tab = c->tab;
+    uint64_t nzc = 0, ne = 0, nt = 0;
     for (int y = 0; y < ny; y++) {
-        uint64_t *vo = c->vo + 4 * ((size_t)s * ny + y);
-        uint64_t nyc = 0;
-        int lo, hi;
-        if (y + 1 < ny && iso_span(nx, &r0[y], &r0[y + 1], NULL, NULL, &lo, &hi)) {
-            const uint8_t *a = f0 + (size_t)y * nx, *b = a + nx;
-            for (int x = lo; x <= hi; x++) {
-                nyc += a[x] != b[x];
+        const uint64_t *a = iso_row(c, y, s), *cc = iso_row(c, y, s + 1);
+        for (int k = 0; k < nw; k++) {
+            nzc += (uint64_t)iso_popc(a[k] ^ cc[k]);
+        }
+        if (y + 1 == ny) {
+            continue;
+        }
+        const uint64_t *b = a + nw, *d = cc + nw;
+        for (int k = 0; k < nw; k++) {
+            uint64_t a0 = a[k], a1 = iso_sh1(a, k, nw), b0 = b[k], b1 = iso_sh1(b, k, nw);
+            uint64_t c0 = cc[k], c1 = iso_sh1(cc, k, nw), d0 = d[k], d1 = iso_sh1(d, k, nw);
+            uint64_t all = a0 & a1 & b0 & b1 & c0 & c1 & d0 & d1;
+            uint64_t any = a0 | a1 | b0 | b1 | c0 | c1 | d0 | d1;
+            uint64_t m = (any & ~all) & iso_cellmask(nx, k);
+            while (m) {
+                int bit = __builtin_ctzll(m);
+                m &= m - 1;
+                int cfg = iso_cfg_at(bit, a0, a1, b0, b1, c0, c1, d0, d1);
+                const IsoCfg *ci = &tab->cfg[cfg];
+                int idx = ci->base;
+                if (!ci->simple) {
+                    double g[8];
+                    iso_corner_g(c, 64 * k + bit, y, s, g);
+                    idx = iso_key(tab, cfg, g);
+                }
+                nt += tab->ent[idx].ntri;
+                ne += tab->ent[idx].nextra;
             }
         }
-        vo[1] = nyc;
-        vo[2] = 0;
-        vo[3] = 0;
-        c->to[(size_t)s * ny + y] = 0;
     }
-}
-
-static void
-iso_store_rows(IsoCtx *c, int s, const uint8_t *f, const IsoRow *rw)
-{
-    int nx = c->n[0], ny = c->n[1];
-    for (int y = 0; y < ny; y++) {
-        c->rows[(size_t)s * ny + y] = rw[y];
-        uint64_t nxc = 0;
-        const uint8_t *a = f + (size_t)y * nx;
-        for (int x = rw[y].xl; x <= rw[y].xr; x++) {
-            nxc += a[x] != a[x + 1];
-        }
-        c->vo[4 * ((size_t)s * ny + y)] = nxc;
-    }
-}
-
-static bool
-iso_pass1(IsoWork *w, int k)
-{
-    IsoCtx *c = w->c;
-    int z0 = c->slab_z[k], z1 = c->slab_z[k + 1], nz = c->n[2];
-    iso_flags_slice(c, z0, w->fl[0], w->rw[0]);
-    iso_store_rows(c, z0, w->fl[0], w->rw[0]);
-    for (int s = z0; s < z1; s++) {
-        iso_flags_slice(c, s + 1, w->fl[1], w->rw[1]);
-        if (s + 1 < z1 || s + 1 == nz - 1) {
-            iso_store_rows(c, s + 1, w->fl[1], w->rw[1]);
-        }
-        if (s + 1 == nz - 1) {
-            iso_count_top(w, s + 1, w->fl[1], w->rw[1]);
-        }
-        iso_count_layer(w, s, w->fl[0], w->fl[1], w->rw[0], w->rw[1]);
-        uint8_t *tf = w->fl[0];
-        w->fl[0] = w->fl[1];
-        w->fl[1] = tf;
-        IsoRow *tr = w->rw[0];
-        w->rw[0] = w->rw[1];
-        w->rw[1] = tr;
-        if (progress_step(c->pg, 1) || atomic_load(&c->stop)) {
-            return false;
-        }
-    }
-    return true;
+    uint64_t *so = c->so + ISO_NG * (size_t)s;
+    so[ISO_GZ] = nzc;
+    so[ISO_GE] = ne;
+    so[ISO_GT] = nt;
 }
 
 /* ---- pass 2 ------------------------------------------------------------ */
 
 /* Central-difference gradient (per grid step) at grid point (x, y, z),
  * one-sided at the volume's faces; neighbours outside the box are used. */
-static void
+static inline void
 iso_grad(const IsoCtx *c, int x, int y, int z, double g[3])
 {
-    long gi[3] = { x, y, z };
-    long id[3];
-    for (int a = 0; a < 3; a++) {
-        id[a] = c->box0[a] + c->step * gi[a];
+    long id[3] = { c->box0[0] + c->step * x, c->box0[1] + c->step * y,
+                   c->box0[2] + c->step * z };
+    size_t o = (size_t)id[0] + (size_t)c->dim[0] * ((size_t)id[1] + (size_t)c->dim[1] *
+                                                    (size_t)id[2]);
+    const float *p = c->d + o;
+    long st = c->step;
+    if (id[0] >= st && id[1] >= st && id[2] >= st && id[0] + st < c->dim[0] &&
+        id[1] + st < c->dim[1] && id[2] + st < c->dim[2]) {
+        for (int a = 0; a < 3; a++) {
+            g[a] = 0.5 * ((double)p[c->gs[a]] - (double)p[-(ptrdiff_t)c->gs[a]]);
+        }
+        return;
     }
-    const float *base = c->d;
-    size_t str[3] = { 1, (size_t)c->dim[0], (size_t)c->dim[0] * (size_t)c->dim[1] };
-    size_t o = (size_t)id[0] + str[1] * (size_t)id[1] + str[2] * (size_t)id[2];
     for (int a = 0; a < 3; a++) {
-        long lo = id[a] - c->step, hi = id[a] + c->step;
-        lo = lo < 0 ? 0 : lo;
-        hi = hi > c->dim[a] - 1 ? c->dim[a] - 1 : hi;
+        long lo = id[a] - st < 0 ? 0 : id[a] - st;
+        long hi = id[a] + st > c->dim[a] - 1 ? c->dim[a] - 1 : id[a] + st;
         if (hi == lo) {
             g[a] = 0;
             continue;
         }
-        double fl = base[o - (size_t)(id[a] - lo) * str[a]];
-        double fh = base[o + (size_t)(hi - id[a]) * str[a]];
-        g[a] = (fh - fl) * (double)c->step / (double)(hi - lo);
+        size_t unit = c->gs[a] / (size_t)st;
+        double fl = p[-(ptrdiff_t)((size_t)(id[a] - lo) * unit)];
+        double fh = p[(size_t)(hi - id[a]) * unit];
+        g[a] = (fh - fl) * (double)st / (double)(hi - lo);
     }
 }
 
 /* Writes vertex id at grid point p (grid coordinates) with grid gradient gr;
  * dir (grid) is the inside-to-outside direction used when gr vanishes. */
-static void
+static inline void
 iso_put(IsoCtx *c, uint32_t id, const double p[3], const double gr[3], const double dir[3])
 {
     float *dp = c->out->pos + 3 * (size_t)id, *dn = c->out->nrm + 3 * (size_t)id;
-    double n[3], len = 0;
+    float n[3], len = 0;
     for (int i = 0; i < 3; i++) {
         dp[i] = (float)(c->M[i][0] * p[0] + c->M[i][1] * p[1] + c->M[i][2] * p[2] + c->M[i][3]);
-        n[i] = -(c->N[i][0] * gr[0] + c->N[i][1] * gr[1] + c->N[i][2] * gr[2]);
+        n[i] = -(float)(c->N[i][0] * gr[0] + c->N[i][1] * gr[1] + c->N[i][2] * gr[2]);
         len += n[i] * n[i];
     }
-    if (!(len > 1e-300) || !isfinite(len)) {
+    /* a vanishing, tiny or non-finite gradient: the edge's direction instead */
+    if (!(len > 1e-30f && len < 1e30f)) {
         len = 0;
         for (int i = 0; i < 3; i++) {
-            n[i] = c->M[i][0] * dir[0] + c->M[i][1] * dir[1] + c->M[i][2] * dir[2];
+            n[i] = (float)(c->M[i][0] * dir[0] + c->M[i][1] * dir[1] + c->M[i][2] * dir[2]);
             len += n[i] * n[i];
         }
     }
-    len = len > 0 ? 1.0 / sqrt(len) : 0;
+    float inv = len > 0 ? 1.0f / sqrtf(len) : 0.0f;
     for (int i = 0; i < 3; i++) {
-        dn[i] = (float)(n[i] * len);
+        dn[i] = n[i] * inv;
     }
 }
 
@@ -339,56 +309,100 @@ static void
 iso_edge_vertex(IsoCtx *c, uint32_t id, int x, int y, int z, int a)
 {
     int q[3] = { x, y, z };
+    if (q[0] >= c->glo[0] && q[1] >= c->glo[1] && q[2] >= c->glo[2] && q[0] < c->ghi[0] &&
+        q[1] < c->ghi[1] && q[2] < c->ghi[2]) {
+        /* both ends have all six neighbours: central differences directly */
+        size_t o = iso_off(c, x, y, z), st = c->gs[a];
+        const float *p0 = c->d + o, *p1 = p0 + st;
+        double g0 = (double)*p0 - c->level, g1 = (double)*p1 - c->level;
+        bool in0 = *p0 >= c->lf;
+        double t = in0 ? iso_cross_t(g0, g1) : 1.0 - iso_cross_t(g1, g0);
+        double gr[3], p[3] = { x, y, z }, dir[3] = { 0, 0, 0 };
+        for (int b = 0; b < 3; b++) {
+            size_t sb = c->gs[b];
+            double ga = (double)p0[sb] - (double)p0[-(ptrdiff_t)sb];
+            double gb = (double)p1[sb] - (double)p1[-(ptrdiff_t)sb];
+            gr[b] = 0.5 * (ga + (gb - ga) * t);
+        }
+        p[a] += t;
+        dir[a] = in0 ? 1.0 : -1.0;
+        iso_put(c, id, p, gr, dir);
+        return;
+    }
     int r[3] = { x, y, z };
     r[a]++;
-    float f0 = c->d[iso_off(c, q[0], q[1], q[2])], f1 = c->d[iso_off(c, r[0], r[1], r[2])];
+    size_t o = iso_off(c, x, y, z);
+    float f0 = c->d[o], f1 = c->d[o + (a == 0 ? c->sx : (a == 1 ? c->sy : c->sz))];
     double g0 = (double)f0 - c->level, g1 = (double)f1 - c->level;
     /* t from the lower end, computed from the inside end as everywhere */
-    double t = f0 >= c->lf ? iso_cross_t(g0, g1) : 1.0 - iso_cross_t(g1, g0);
+    bool in0 = f0 >= c->lf;
+    double t = in0 ? iso_cross_t(g0, g1) : 1.0 - iso_cross_t(g1, g0);
     double p[3] = { x, y, z }, ga[3], gb[3], gr[3], dir[3] = { 0, 0, 0 };
     p[a] += t;
-    dir[a] = f0 >= c->lf ? 1.0 : -1.0;
-    iso_grad(c, q[0], q[1], q[2], ga);
+    dir[a] = in0 ? 1.0 : -1.0;
+    iso_grad(c, x, y, z, ga);
     iso_grad(c, r[0], r[1], r[2], gb);
     for (int i = 0; i < 3; i++) {
-        gr[i] = ga[i] * (1 - t) + gb[i] * t;
+        gr[i] = ga[i] + (gb[i] - ga[i]) * t;
     }
     iso_put(c, id, p, gr, dir);
 }
 
-/* x- and y-edge vertex ids of slice s (written when own). */
+/* First ids of each row's groups: x- and y-edges of slice s (rb, rb + ny)
+ * and, when z, z-edges of layer s (rb + 2 ny). */
 static void
-iso_gen_slice(IsoWork *w, int s, uint32_t *xc, uint32_t *yc, bool own)
+iso_bases(const IsoCtx *c, int s, uint32_t *rb, bool z)
 {
-    IsoCtx *c = w->c;
-    int nx = c->n[0], ny = c->n[1];
-    float lf = c->lf;
-    const IsoRow *rw = c->rows + (size_t)s * ny;
+    int nx = c->n[0], ny = c->n[1], nw = c->nw;
+    const uint64_t *so = c->so + ISO_NG * (size_t)s;
+    uint32_t ix = (uint32_t)so[ISO_GX], iy = (uint32_t)so[ISO_GY], iz = (uint32_t)so[ISO_GZ];
     for (int y = 0; y < ny; y++) {
-        const uint64_t *vo = c->vo + 4 * ((size_t)s * ny + y);
-        const float *a = c->d + iso_off(c, 0, y, s);
-        size_t sx = c->sx;
-        uint32_t id = (uint32_t)vo[0];
-        for (int x = rw[y].xl; x <= rw[y].xr; x++) {
-            if ((a[x * sx] >= lf) != (a[(x + 1) * sx] >= lf)) {
-                xc[(size_t)y * nx + x] = id;
-                if (own) {
-                    iso_edge_vertex(c, id, x, y, s, 0);
-                }
-                id++;
+        const uint64_t *a = iso_row(c, y, s);
+        rb[y] = ix;
+        rb[ny + y] = iy;
+        for (int k = 0; k < nw; k++) {
+            ix += (uint32_t)iso_popc(iso_xcross(a, k, nw, nx));
+        }
+        if (y + 1 < ny) {
+            for (int k = 0; k < nw; k++) {
+                iy += (uint32_t)iso_popc(a[k] ^ a[nw + k]);
             }
         }
-        int lo, hi;
-        if (y + 1 < ny && iso_span(nx, &rw[y], &rw[y + 1], NULL, NULL, &lo, &hi)) {
-            const float *b = a + c->sy;
-            id = (uint32_t)vo[1];
-            for (int x = lo; x <= hi; x++) {
-                if ((a[x * sx] >= lf) != (b[x * sx] >= lf)) {
-                    yc[(size_t)y * nx + x] = id;
-                    if (own) {
-                        iso_edge_vertex(c, id, x, y, s, 1);
-                    }
-                    id++;
+        if (z) {
+            const uint64_t *cc = iso_row(c, y, s + 1);
+            rb[2 * ny + y] = iz;
+            for (int k = 0; k < nw; k++) {
+                iz += (uint32_t)iso_popc(a[k] ^ cc[k]);
+            }
+        }
+    }
+}
+
+/* Vertices of the x- and y-edges of slice s (rb from iso_bases). */
+static void
+iso_gen_slice(IsoCtx *c, int s, const uint32_t *rb)
+{
+    int nx = c->n[0], ny = c->n[1], nw = c->nw;
+    for (int y = 0; y < ny; y++) {
+        const uint64_t *a = iso_row(c, y, s);
+        uint32_t id = rb[y];
+        for (int k = 0; k < nw; k++) {
+            uint64_t m = iso_xcross(a, k, nw, nx);
+            while (m) {
+                int bit = __builtin_ctzll(m);
+                m &= m - 1;
+                iso_edge_vertex(c, id++, 64 * k + bit, y, s, 0);
+            }
+        }
+        if (y + 1 < ny) {
+            const uint64_t *b = a + nw;
+            id = rb[ny + y];
+            for (int k = 0; k < nw; k++) {
+                uint64_t m = a[k] ^ b[k];
+                while (m) {
+                    int bit = __builtin_ctzll(m);
+                    m &= m - 1;
+                    iso_edge_vertex(c, id++, 64 * k + bit, y, s, 1);
                 }
             }
         }
@@ -396,25 +410,18 @@ iso_gen_slice(IsoWork *w, int s, uint32_t *xc, uint32_t *yc, bool own)
 }
 
 static void
-iso_gen_z(IsoWork *w, int s)
+iso_gen_z(IsoCtx *c, int s, const uint32_t *rbz)
 {
-    IsoCtx *c = w->c;
-    int nx = c->n[0], ny = c->n[1];
-    float lf = c->lf;
-    const IsoRow *r0 = c->rows + (size_t)s * ny, *r1 = r0 + ny;
+    int ny = c->n[1], nw = c->nw;
     for (int y = 0; y < ny; y++) {
-        int lo, hi;
-        if (!iso_span(nx, &r0[y], &r1[y], NULL, NULL, &lo, &hi)) {
-            continue;
-        }
-        const float *a = c->d + iso_off(c, 0, y, s), *b = a + c->sz;
-        size_t sx = c->sx;
-        uint32_t id = (uint32_t)c->vo[4 * ((size_t)s * ny + y) + 2];
-        for (int x = lo; x <= hi; x++) {
-            if ((a[x * sx] >= lf) != (b[x * sx] >= lf)) {
-                w->zc[(size_t)y * nx + x] = id;
-                iso_edge_vertex(c, id, x, y, s, 2);
-                id++;
+        const uint64_t *a = iso_row(c, y, s), *b = iso_row(c, y, s + 1);
+        uint32_t id = rbz[y];
+        for (int k = 0; k < nw; k++) {
+            uint64_t m = a[k] ^ b[k];
+            while (m) {
+                int bit = __builtin_ctzll(m);
+                m &= m - 1;
+                iso_edge_vertex(c, id++, 64 * k + bit, y, s, 2);
             }
         }
     }
@@ -439,108 +446,156 @@ iso_extra_vertex(IsoCtx *c, uint32_t id, int x, int y, int z, const double g[8],
         }
         dir[a] += (g[ca] >= 0 ? 1.0 : -1.0) * wt[e];
     }
-    double gc[8][3], gr[3] = { 0, 0, 0 };
+    double gr[3] = { 0, 0, 0 };
     for (int k = 0; k < 8; k++) {
-        iso_grad(c, x + (k & 1), y + (k >> 1 & 1), z + (k >> 2 & 1), gc[k]);
+        double gc[3];
+        iso_grad(c, x + (k & 1), y + (k >> 1 & 1), z + (k >> 2 & 1), gc);
         double wk = ((k & 1) ? loc[0] : 1 - loc[0]) * ((k >> 1 & 1) ? loc[1] : 1 - loc[1]) *
                     ((k >> 2 & 1) ? loc[2] : 1 - loc[2]);
         for (int i = 0; i < 3; i++) {
-            gr[i] += wk * gc[k][i];
+            gr[i] += wk * gc[i];
         }
     }
     double p[3] = { x + loc[0], y + loc[1], z + loc[2] };
     iso_put(c, id, p, gr, dir);
 }
 
+/* Cells of layer s; rb0: bases of slice s with its z-edges, rb1: slice s + 1. */
 static void
-iso_cells_layer(IsoWork *w, int s, uint32_t *const xc[2], uint32_t *const yc[2])
+iso_cells_layer(IsoWork *w, int s, const uint32_t *rb0, const uint32_t *rb1)
 {
     IsoCtx *c = w->c;
-    int nx = c->n[0], ny = c->n[1];
-    float lf = c->lf;
-    const IsoRow *r0 = c->rows + (size_t)s * ny, *r1 = r0 + ny;
+    int nx = c->n[0], ny = c->n[1], nw = c->nw;
     const IsoTables *tab = c->tab;
     uint32_t *tri = c->out->tri;
-    size_t sx = c->sx;
+    size_t ti = (size_t)c->so[ISO_NG * (size_t)s + ISO_GT];
+    uint32_t eid = (uint32_t)c->so[ISO_NG * (size_t)s + ISO_GE];
+    /* slot -> (mask, bit offset) */
+    static const uint8_t smask[12] = { ISO_XA, ISO_XB, ISO_XC, ISO_XD, ISO_Y0, ISO_Y0, ISO_Y1,
+                                       ISO_Y1, ISO_Z0, ISO_Z0, ISO_Z1, ISO_Z1 };
+    static const uint8_t sdx[12] = { 0, 0, 0, 0, 0, 1, 0, 1, 0, 1, 0, 1 };
+    size_t soff[12];
+    for (int q = 0; q < 12; q++) {
+        soff[q] = (size_t)smask[q] * (size_t)(nx + 1) + sdx[q];
+    }
     for (int y = 0; y + 1 < ny; y++) {
-        int lo, hi;
-        if (!iso_span(nx, &r0[y], &r0[y + 1], &r1[y], &r1[y + 1], &lo, &hi)) {
-            continue;
-        }
-        const float *a = c->d + iso_off(c, 0, y, s), *b = a + c->sy;
-        const float *cc = a + c->sz, *d = b + c->sz;
-        uint8_t *col = w->col;
-        for (int x = lo; x <= hi; x++) {
-            size_t o = (size_t)x * sx;
-            col[x] = (uint8_t)((a[o] >= lf) | (b[o] >= lf) << 2 | (cc[o] >= lf) << 4 |
-                               (d[o] >= lf) << 6);
-        }
-        size_t yo = (size_t)y * nx, y1 = yo + nx;
-        const uint32_t *P[12] = {
-            xc[0] + yo, xc[0] + y1, xc[1] + yo, xc[1] + y1,
-            yc[0] + yo, yc[0] + yo + 1, yc[1] + yo, yc[1] + yo + 1,
-            w->zc + yo, w->zc + yo + 1, w->zc + y1, w->zc + y1 + 1,
-        };
-        size_t ti = c->to[(size_t)s * ny + y];
-        uint32_t eid = (uint32_t)c->vo[4 * ((size_t)s * ny + y) + 3];
-        for (int x = lo; x < hi; x++) {
-            int cfg = col[x] | col[x + 1] << 1;
-            if (cfg == 0 || cfg == 255) {
+        const uint64_t *a = iso_row(c, y, s), *b = a + nw;
+        const uint64_t *cc = iso_row(c, y, s + 1), *d = cc + nw;
+        uint32_t *idc = w->idc;
+        uint32_t base[ISO_NMASK] = { rb0[y], rb0[y + 1], rb1[y], rb1[y + 1],
+                                     rb0[ny + y], rb1[ny + y], rb0[2 * ny + y],
+                                     rb0[2 * ny + y + 1] };
+        bool have_masks = false;
+        for (int k = 0; k < nw; k++) {
+            uint64_t a0 = a[k], a1 = iso_sh1(a, k, nw), b0 = b[k], b1 = iso_sh1(b, k, nw);
+            uint64_t c0 = cc[k], c1 = iso_sh1(cc, k, nw), d0 = d[k], d1 = iso_sh1(d, k, nw);
+            uint64_t all = a0 & a1 & b0 & b1 & c0 & c1 & d0 & d1;
+            uint64_t any = a0 | a1 | b0 | b1 | c0 | c1 | d0 | d1;
+            uint64_t m = (any & ~all) & iso_cellmask(nx, k);
+            if (!m) {
                 continue;
             }
-            const IsoCfg *ci = &tab->cfg[cfg];
-            const IsoEnt *en;
-            double g[8];
-            uint32_t ids[12 + ISO_EXTRA_MAX];
-            if (ci->simple) {
-                en = &tab->ent[ci->base];
-            } else {
-                iso_corner_g(c, x, y, s, g);
-                en = &tab->ent[iso_key(tab, cfg, g)];
+            if (!have_masks) {
+                /* the vertex id of every crossing of the row's eight edge rows */
+                const uint64_t *rows[4] = { a, b, cc, d };
+                for (int q = 0; q < ISO_NMASK; q++) {
+                    uint32_t id = base[q], *ic = idc + q * (nx + 1);
+                    for (int j = 0; j < nw; j++) {
+                        uint64_t mq;
+                        if (q < 4) {
+                            mq = iso_xcross(rows[q], j, nw, nx);
+                        } else if (q == ISO_Y0) {
+                            mq = a[j] ^ b[j];
+                        } else if (q == ISO_Y1) {
+                            mq = cc[j] ^ d[j];
+                        } else if (q == ISO_Z0) {
+                            mq = a[j] ^ cc[j];
+                        } else {
+                            mq = b[j] ^ d[j];
+                        }
+                        while (mq) {
+                            ic[64 * j + __builtin_ctzll(mq)] = id++;
+                            mq &= mq - 1;
+                        }
+                    }
+                }
+                have_masks = true;
             }
-            if (en->nextra) {
+            while (m) {
+                int bit = __builtin_ctzll(m);
+                m &= m - 1;
+                int x = 64 * k + bit;
+                int cfg = iso_cfg_at(bit, a0, a1, b0, b1, c0, c1, d0, d1);
+                const IsoCfg *ci = &tab->cfg[cfg];
+                const IsoEnt *en;
+                double g[8];
+                uint32_t ids[12 + ISO_EXTRA_MAX];
                 if (ci->simple) {
+                    en = &tab->ent[ci->base];
+                } else {
                     iso_corner_g(c, x, y, s, g);
+                    en = &tab->ent[iso_key(tab, cfg, g)];
                 }
-                for (int k = 0; k < en->nextra; k++) {
-                    ids[12 + k] = eid;
-                    iso_extra_vertex(c, eid++, x, y, s, g, tab->ext + 12 * (en->ext + k));
+                if (en->nextra) {
+                    if (ci->simple) {
+                        iso_corner_g(c, x, y, s, g);
+                    }
+                    for (int q = 0; q < en->nextra; q++) {
+                        ids[12 + q] = eid;
+                        iso_extra_vertex(c, eid++, x, y, s, g, tab->ext + 12 * (en->ext + q));
+                    }
                 }
-            }
-            const uint8_t *ts = tab->tri + 3 * (size_t)en->tri;
-            for (int k = 0; k < en->ntri; k++, ts += 3) {
-                uint32_t v0, v1, v2;
-                v0 = ts[0] < 12 ? P[ts[0]][x] : ids[ts[0]];
-                v1 = ts[1] < 12 ? P[ts[1]][x] : ids[ts[1]];
-                v2 = ts[2] < 12 ? P[ts[2]][x] : ids[ts[2]];
-                uint32_t *tp = tri + 3 * ti++;
-                tp[0] = v0;
-                tp[1] = c->flip ? v2 : v1;
-                tp[2] = c->flip ? v1 : v2;
+                const uint8_t *ts = tab->tri + 3 * (size_t)en->tri;
+                uint32_t *tp = tri + 3 * ti;
+                for (int q = 0; q < 3 * en->ntri; q++) {
+                    int sl = ts[q];
+                    tp[q] = sl < 12 ? idc[soff[sl] + x] : ids[sl];
+                }
+                if (c->flip) {
+                    for (int q = 0; q < en->ntri; q++) {
+                        uint32_t t1 = tp[3 * q + 1];
+                        tp[3 * q + 1] = tp[3 * q + 2];
+                        tp[3 * q + 2] = t1;
+                    }
+                }
+                ti += en->ntri;
             }
         }
     }
 }
 
+/* Runs pass c->pass over slab k: 1 bits, 2 counts, 3 vertices and triangles. */
 static bool
-iso_pass2(IsoWork *w, int k)
+iso_slab(IsoWork *w, int k)
 {
     IsoCtx *c = w->c;
     int z0 = c->slab_z[k], z1 = c->slab_z[k + 1], nz = c->n[2];
-    uint32_t *xc[2] = { w->xc[0], w->xc[1] }, *yc[2] = { w->yc[0], w->yc[1] };
-    iso_gen_slice(w, z0, xc[0], yc[0], true);
+    bool last = z1 == nz - 1;
     for (int s = z0; s < z1; s++) {
-        bool own = s + 1 < z1 || s + 1 == nz - 1;
-        iso_gen_slice(w, s + 1, xc[1], yc[1], own);
-        iso_gen_z(w, s);
-        iso_cells_layer(w, s, xc, yc);
-        uint32_t *t = xc[0];
-        xc[0] = xc[1];
-        xc[1] = t;
-        t = yc[0];
-        yc[0] = yc[1];
-        yc[1] = t;
-        if (progress_step(c->pg, 1) || atomic_load(&c->stop)) {
+        if (c->pass == 1) {
+            iso_bits_slice(c, s);
+            if (last && s + 1 == nz - 1) {
+                iso_bits_slice(c, s + 1);
+            }
+        } else if (c->pass == 2) {
+            iso_count_slice(c, s);
+            if (last && s + 1 == nz - 1) {
+                iso_count_slice(c, s + 1);
+            }
+            iso_count_layer(c, s);
+        } else {
+            int ny = c->n[1];
+            uint32_t *rb0 = w->rb, *rb1 = w->rb + 3 * ny;
+            iso_bases(c, s, rb0, true);
+            iso_bases(c, s + 1, rb1, false);
+            iso_gen_slice(c, s, rb0);
+            if (last && s + 1 == nz - 1) {
+                iso_gen_slice(c, s + 1, rb1);
+            }
+            iso_gen_z(c, s, rb0 + 2 * ny);
+            iso_cells_layer(w, s, rb0, rb1);
+        }
+        if ((c->pass != 1 && progress_step(c->pg, 1)) || atomic_load(&c->stop)) {
             return false;
         }
     }
@@ -557,8 +612,7 @@ iso_thread(void *arg)
         if (k >= c->nslab || atomic_load(&c->stop)) {
             break;
         }
-        bool ok = c->pass == 1 ? iso_pass1(w, k) : iso_pass2(w, k);
-        if (!ok) {
+        if (!iso_slab(w, k)) {
             atomic_store(&c->stop, true);
             break;
         }
@@ -588,16 +642,8 @@ static void
 iso_work_free(IsoWork *w, int nt)
 {
     for (int i = 0; w && i < nt; i++) {
-        alloc_free(w[i].fl[0]);
-        alloc_free(w[i].fl[1]);
-        alloc_free(w[i].rw[0]);
-        alloc_free(w[i].rw[1]);
-        alloc_free(w[i].xc[0]);
-        alloc_free(w[i].xc[1]);
-        alloc_free(w[i].yc[0]);
-        alloc_free(w[i].yc[1]);
-        alloc_free(w[i].zc);
-        alloc_free(w[i].col);
+        alloc_free(w[i].idc);
+        alloc_free(w[i].rb);
     }
     alloc_free(w);
 }
@@ -633,6 +679,17 @@ iso_setup(IsoCtx *c, Vol *v, const IsoOpts *o, Err *e)
         c->n[a] = (int)((b1 - b0) / (size_t)o->step + 1);
     }
     c->step = o->step;
+    c->gs[0] = (size_t)o->step;
+    c->gs[1] = (size_t)o->step * v->dim[0];
+    c->gs[2] = (size_t)o->step * v->dim[0] * v->dim[1];
+    for (int a = 0; a < 3; a++) {
+        /* box0 + step g - step >= 0 and box0 + step g + step <= dim - 1 */
+        long lo = (o->step - c->box0[a] + o->step - 1) / o->step;
+        long hi = (c->dim[a] - 1 - o->step - c->box0[a]);
+        hi = hi < 0 ? -1 : hi / o->step;
+        c->glo[a] = (int)(lo < 0 ? 0 : lo);
+        c->ghi[a] = (int)hi;
+    }
     c->level = o->level;
     float lf = (float)o->level;
     if ((double)lf < o->level) {
@@ -706,20 +763,19 @@ iso_extract(Mesh *out, Vol *v, const IsoOpts *o, Progress *pg, Err *e)
         atomic_store(&pg->total, 2UL * (unsigned long)nl);
     }
 
-    size_t nrow = (size_t)ny * nz, slice = (size_t)nx * ny;
+    size_t nrow = (size_t)ny * nz;
+    c.nw = (nx + 63) / 64;
     IsoWork *w = NULL;
-    c.rows = alloc_array(nrow, sizeof *c.rows, "isosurface rows", e);
-    c.vo = c.rows ? alloc_zero(4 * nrow, sizeof *c.vo, "isosurface rows", e) : NULL;
-    c.to = c.vo ? alloc_zero(nrow, sizeof *c.to, "isosurface rows", e) : NULL;
-    c.slab_z = c.to ? alloc_array((size_t)c.nslab + 1, sizeof *c.slab_z, "slabs", e) : NULL;
+    c.bits = alloc_array(nrow * (size_t)c.nw, sizeof *c.bits, "isosurface inside bits", e);
+    c.so = c.bits ? alloc_array(ISO_NG * (size_t)nz, sizeof *c.so, "isosurface slices", e)
+                  : NULL;
+    c.slab_z = c.so ? alloc_array((size_t)c.nslab + 1, sizeof *c.slab_z, "slabs", e) : NULL;
     w = c.slab_z ? alloc_zero((size_t)nt, sizeof *w, "isosurface workers", e) : NULL;
     rc = w ? ERR_OK : ERR_NOMEM;
     for (int i = 0; !rc && i < nt; i++) {
         w[i].c = &c;
-        if (!(w[i].fl[0] = alloc_array(slice, 1, "isosurface flags", e)) ||
-            !(w[i].fl[1] = alloc_array(slice, 1, "isosurface flags", e)) ||
-            !(w[i].rw[0] = alloc_array((size_t)ny, sizeof(IsoRow), "isosurface rows", e)) ||
-            !(w[i].rw[1] = alloc_array((size_t)ny, sizeof(IsoRow), "isosurface rows", e))) {
+        if (!(w[i].idc = alloc_array((size_t)ISO_NMASK * (nx + 1), 4, "isosurface masks", e)) ||
+            !(w[i].rb = alloc_array(6 * (size_t)ny, 4, "isosurface masks", e))) {
             rc = ERR_NOMEM;
         }
     }
@@ -729,22 +785,24 @@ iso_extract(Mesh *out, Vol *v, const IsoOpts *o, Progress *pg, Err *e)
     for (int k = 0; k <= c.nslab; k++) {
         c.slab_z[k] = (int)((long)nl * k / c.nslab);
     }
-    c.pass = 1;
-    iso_run(&c, w, nt);
+    for (c.pass = 1; c.pass <= 2; c.pass++) {
+        iso_run(&c, w, nt);
+    }
     if (atomic_load(&c.stop)) {
         rc = err_set(e, ERR_CANCELLED, "isosurface cancelled");
         goto done;
     }
-    /* exclusive prefix sums: vertex ids row by row (x, y, z, extra), triangles */
+    /* exclusive prefix sums: vertex ids slice by slice (x, y, z, extra), triangles */
     uint64_t nv = 0, ntr = 0;
-    for (size_t r = 0; r < nrow; r++) {
-        for (int g = 0; g < 4; g++) {
-            uint64_t n = c.vo[4 * r + g];
-            c.vo[4 * r + g] = nv;
+    for (int z = 0; z < nz; z++) {
+        uint64_t *so = c.so + ISO_NG * (size_t)z;
+        for (int g = 0; g < ISO_GT; g++) {
+            uint64_t n = so[g];
+            so[g] = nv;
             nv += n;
         }
-        uint64_t n = c.to[r];
-        c.to[r] = ntr;
+        uint64_t n = so[ISO_GT];
+        so[ISO_GT] = ntr;
         ntr += n;
     }
     if (nv > UINT32_MAX) {
@@ -752,38 +810,20 @@ iso_extract(Mesh *out, Vol *v, const IsoOpts *o, Progress *pg, Err *e)
                      (unsigned long long)nv);
         goto done;
     }
-    for (int i = 0; i < nt; i++) {
-        alloc_free(w[i].fl[0]);
-        alloc_free(w[i].fl[1]);
-        w[i].fl[0] = w[i].fl[1] = NULL;
-    }
     if (nv == 0) {
         progress_step(pg, (unsigned long)nl);
         goto done;
     }
-    for (int i = 0; !rc && i < nt; i++) {
-        if (!(w[i].xc[0] = alloc_array(slice, 4, "isosurface edge cache", e)) ||
-            !(w[i].xc[1] = alloc_array(slice, 4, "isosurface edge cache", e)) ||
-            !(w[i].yc[0] = alloc_array(slice, 4, "isosurface edge cache", e)) ||
-            !(w[i].yc[1] = alloc_array(slice, 4, "isosurface edge cache", e)) ||
-            !(w[i].zc = alloc_array(slice, 4, "isosurface edge cache", e)) ||
-            !(w[i].col = alloc_array((size_t)nx, 1, "isosurface edge cache", e))) {
-            rc = ERR_NOMEM;
-        }
-    }
-    if (!rc && (!(out->pos = alloc_array((size_t)nv, 3 * sizeof(float), "mesh vertices", e)) ||
-                !(out->nrm = alloc_array((size_t)nv, 3 * sizeof(float), "mesh normals", e)) ||
-                !(out->tri = alloc_array((size_t)ntr, 3 * sizeof(uint32_t), "mesh triangles",
-                                         e)))) {
-        rc = ERR_NOMEM;
-    }
-    if (rc) {
+    if (!(out->pos = alloc_array((size_t)nv, 3 * sizeof(float), "mesh vertices", e)) ||
+        !(out->nrm = alloc_array((size_t)nv, 3 * sizeof(float), "mesh normals", e)) ||
+        !(out->tri = alloc_array((size_t)ntr, 3 * sizeof(uint32_t), "mesh triangles", e))) {
         mesh_done(out);
+        rc = ERR_NOMEM;
         goto done;
     }
     out->cap_vert = out->n_vert = (size_t)nv;
     out->cap_tri = out->n_tri = (size_t)ntr;
-    c.pass = 2;
+    c.pass = 3;
     iso_run(&c, w, nt);
     if (atomic_load(&c.stop)) {
         mesh_done(out);
@@ -791,9 +831,8 @@ iso_extract(Mesh *out, Vol *v, const IsoOpts *o, Progress *pg, Err *e)
     }
 done:
     iso_work_free(w, nt);
-    alloc_free(c.rows);
-    alloc_free(c.vo);
-    alloc_free(c.to);
+    alloc_free(c.bits);
+    alloc_free(c.so);
     alloc_free(c.slab_z);
     return rc;
 }

@@ -202,20 +202,42 @@ iso_edge_mid(int e, double p[3])
     }
 }
 
+/* Extra vertices of the case being built (weights over edge slots). */
+static float iso_cur_ext[ISO_EXTRA_MAX][12];
+
+static void
+iso_slot_pos(int s, double p[3])
+{
+    if (s < 12) {
+        iso_edge_mid(s, p);
+        return;
+    }
+    p[0] = p[1] = p[2] = 0;
+    for (int e = 0; e < 12; e++) {
+        double q[3];
+        iso_edge_mid(e, q);
+        for (int i = 0; i < 3; i++) {
+            p[i] += iso_cur_ext[s - 12][e] * q[i];
+        }
+    }
+}
+
 static double
 iso_dist(int e1, int e2)
 {
     double a[3], b[3];
-    iso_edge_mid(e1, a);
-    iso_edge_mid(e2, b);
+    iso_slot_pos(e1, a);
+    iso_slot_pos(e2, b);
     return sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
                 (a[2] - b[2]) * (a[2] - b[2]));
 }
 
+/* A chord or rung is safe when its ends lie on no common face (an extra
+ * vertex lies inside the cell: always safe). */
 static bool
 iso_safe(int e1, int e2)
 {
-    return (iso_edge_faces(e1) & iso_edge_faces(e2)) == 0;
+    return e1 >= 12 || e2 >= 12 || (iso_edge_faces(e1) & iso_edge_faces(e2)) == 0;
 }
 
 /* The corner regions of a case: boundary joins, then interior joins. */
@@ -333,7 +355,6 @@ iso_case_regions(int cfg, int fb, int ib, int *n_in, int *n_out)
 typedef struct IsoBuild {
     uint8_t tri[64 * 3];
     int ntri;
-    float ext[ISO_EXTRA_MAX][12];
     int next;
     int groups, tubes, fallback;
 } IsoBuild;
@@ -358,9 +379,9 @@ iso_fan(IsoBuild *b, const int *p, int n)
         return;
     }
     int x = b->next++;
-    memset(b->ext[x], 0, sizeof b->ext[x]);
+    memset(iso_cur_ext[x], 0, sizeof iso_cur_ext[x]);
     for (int i = 0; i < n; i++) {
-        b->ext[x][p[i]] += 1.0f / (float)n;
+        iso_cur_ext[x][p[i]] += 1.0f / (float)n;
     }
     for (int i = 0; i < n; i++) {
         iso_emit(b, p[i], p[(i + 1) % n], 12 + x);
@@ -423,70 +444,111 @@ iso_disk(IsoBuild *b, const int *p, int n)
 }
 
 /* A tube between contours a (n) and c (m): a band that walks a forward and
- * c backward (both carry the surface's boundary orientation). */
+ * c backward (both carry the surface's boundary orientation).  Rung (i, j)
+ * joins a[r + i] and c[s - j]; the path runs from (0, 0) to (n, m), leaves
+ * the start along a and enters the end along c, and avoids (0, j > 0),
+ * (i < n, m) and (n, 0), which are the start's rungs again, so every rung
+ * is used once.  Every rung must be safe (see iso_disk). */
 static bool
 iso_tube(IsoBuild *b, const int *a, int n, const int *c, int m)
 {
     double best = INFINITY;
-    int best_s = -1;
-    static uint8_t best_path[32], path[32];
-    for (int s = 0; s < m; s++) {
-        /* DP over (i, j): rung a[i % n] -- c[(s - j) mod m] */
-        double cost[13][13];
-        uint8_t from[13][13];
-        for (int i = 0; i <= n; i++) {
-            for (int j = 0; j <= m; j++) {
-                cost[i][j] = INFINITY;
-                int ai = a[i % n], cj = c[((s - j) % m + m) % m];
-                if (!iso_safe(ai, cj)) {
-                    continue;
-                }
-                double w = iso_dist(ai, cj);
-                if (i == 0 && j == 0) {
-                    cost[i][j] = w;
-                    continue;
-                }
-                if (i > 0 && cost[i - 1][j] + w < cost[i][j]) {
-                    cost[i][j] = cost[i - 1][j] + w;
+    int best_r = -1, best_s = -1;
+    uint8_t best_path[32], path[32];
+    for (int r = 0; r < n; r++) {
+        for (int s = 0; s < m; s++) {
+            double cost[13][13];
+            uint8_t from[13][13];
+            for (int i = 0; i <= n; i++) {
+                for (int j = 0; j <= m; j++) {
+                    cost[i][j] = INFINITY;
                     from[i][j] = 0;
-                }
-                if (j > 0 && cost[i][j - 1] + w < cost[i][j]) {
-                    cost[i][j] = cost[i][j - 1] + w;
-                    from[i][j] = 1;
+                    bool banned = (i == 0 && j > 0) || (i < n && j == m) || (i == n && j == 0);
+                    int ai = a[(r + i) % n], cj = c[((s - j) % m + m) % m];
+                    if (banned || !iso_safe(ai, cj)) {
+                        continue;
+                    }
+                    double w = iso_dist(ai, cj);
+                    if (i == 0 && j == 0) {
+                        cost[i][j] = w;
+                        continue;
+                    }
+                    if (i > 0 && cost[i - 1][j] + w < cost[i][j]) {
+                        cost[i][j] = cost[i - 1][j] + w;
+                        from[i][j] = 0;
+                    }
+                    if (j > 0 && cost[i][j - 1] + w < cost[i][j]) {
+                        cost[i][j] = cost[i][j - 1] + w;
+                        from[i][j] = 1;
+                    }
                 }
             }
-        }
-        if (cost[n][m] < best) {
-            best = cost[n][m];
-            best_s = s;
-            int i = n, j = m, k = n + m;
-            while (k > 0) {
-                path[--k] = from[i][j];
-                if (from[i][j] == 0) {
-                    i--;
-                } else {
-                    j--;
+            /* (n, m) is the start rung again: its cost counted once */
+            if (cost[n][m] < best) {
+                best = cost[n][m];
+                best_r = r;
+                best_s = s;
+                int i = n, j = m, k = n + m;
+                while (k > 0) {
+                    path[--k] = from[i][j];
+                    if (from[i][j] == 0) {
+                        i--;
+                    } else {
+                        j--;
+                    }
                 }
+                memcpy(best_path, path, (size_t)(n + m));
             }
-            memcpy(best_path, path, (size_t)(n + m));
         }
     }
-    if (best_s < 0) {
+    if (best_r < 0) {
         return false;
     }
     int i = 0, j = 0;
     for (int k = 0; k < n + m; k++) {
-        int cj = c[((best_s - j) % m + m) % m];
+        int ai = a[(best_r + i) % n], cj = c[((best_s - j) % m + m) % m];
         if (best_path[k] == 0) {
-            iso_emit(b, a[i % n], a[(i + 1) % n], cj);
+            iso_emit(b, ai, a[(best_r + i + 1) % n], cj);
             i++;
         } else {
-            int cn = c[((best_s - j - 1) % m + m) % m];
-            iso_emit(b, cn, cj, a[i % n]);
+            iso_emit(b, c[((best_s - j - 1) % m + m) % m], cj, ai);
             j++;
         }
     }
     return true;
+}
+
+/* A tube through a ring of three extra vertices, when no band of safe
+ * rungs exists: ring vertex k sits halfway between the centroid of both
+ * contours and the mean of the k-th third of contour a; a band joins a to
+ * the ring and another the ring to c. */
+static bool
+iso_ring_tube(IsoBuild *b, const int *a, int n, const int *c, int m)
+{
+    if (b->next + 3 > ISO_EXTRA_MAX) {
+        return false;
+    }
+    int ring[3], rev[3];
+    for (int k = 0; k < 3; k++) {
+        int x = b->next++;
+        float *w = iso_cur_ext[x];
+        memset(w, 0, 12 * sizeof(float));
+        for (int i = 0; i < n; i++) {
+            w[a[i]] += 0.5f / (float)(n + m);
+        }
+        for (int j = 0; j < m; j++) {
+            w[c[j]] += 0.5f / (float)(n + m);
+        }
+        int i0 = k * n / 3, i1 = (k + 1) * n / 3;
+        for (int i = i0; i < i1; i++) {
+            w[a[i]] += 0.5f / (float)(i1 - i0);
+        }
+        ring[k] = 12 + x;
+    }
+    rev[0] = ring[2];
+    rev[1] = ring[1];
+    rev[2] = ring[0];
+    return iso_tube(b, a, n, rev, 3) && iso_tube(b, ring, 3, c, m);
 }
 
 /* Builds the triangles of one case (fb6: decided faces as a 6-bit mask). */
@@ -601,7 +663,8 @@ iso_build_case(IsoBuild *b, int cfg, int fb6, int ib)
         if (nm == 1) {
             iso_disk(b, cont[mem[0]], clen[mem[0]]);
         } else if (nm == 2 &&
-                   iso_tube(b, cont[mem[0]], clen[mem[0]], cont[mem[1]], clen[mem[1]])) {
+                   (iso_tube(b, cont[mem[0]], clen[mem[0]], cont[mem[1]], clen[mem[1]]) ||
+                    iso_ring_tube(b, cont[mem[0]], clen[mem[0]], cont[mem[1]], clen[mem[1]]))) {
             b->tubes++;
         } else {
             /* not met for trilinear cells (tests); disks keep it closed */
@@ -631,7 +694,7 @@ iso_store(IsoEnt *en, const IsoBuild *b)
     memcpy(t->tri + 3 * t->n_tri, b->tri, 3 * (size_t)b->ntri);
     t->n_tri += b->ntri;
     for (int x = 0; x < b->next; x++) {
-        memcpy(t->ext + 12 * (t->n_ext + x), b->ext[x], 12 * sizeof(float));
+        memcpy(t->ext + 12 * (t->n_ext + x), iso_cur_ext[x], 12 * sizeof(float));
     }
     t->n_ext += b->next;
     t->n_fallback += b->fallback;

@@ -26,7 +26,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-#define ISO_EXTRA_MAX 4
+#define ISO_EXTRA_MAX 6
 
 /* Interior bits of a key: inside (P) or outside (N) regions joined through
  * the cell between the z-edges at (0,0)-(1,1) (A) or (1,0)-(0,1) (B). */

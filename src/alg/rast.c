@@ -18,10 +18,6 @@
 #define RAST_THREADS_MAX 64
 #define RAST_NO_ID UINT32_MAX
 #define RAST_SPEC_N 2048
-/* Pixels of one band: its z and id buffers (8 bytes a pixel) fit a core's L2. */
-#ifndef RAST_BAND_PIXELS
-#define RAST_BAND_PIXELS ((size_t)48 * 1024)
-#endif
 
 enum { RV_OK = 0, RV_CLIP = 1, RV_BAD = 2 };
 
@@ -32,9 +28,18 @@ typedef struct RVert {
     uint32_t flag;
 } RVert;
 
-/* A growable list of triangle ids (one band of one binning thread). */
+/* A bin entry: a triangle to rasterise (px = RAST_NO_PX), or a fragment
+ * already found by the binning pass (a triangle that can cover only one
+ * pixel centre, as most of a finely tessellated surface: px, z). */
+#define RAST_NO_PX UINT32_MAX
+typedef struct REntry {
+    uint32_t id, px;
+    float z;
+} REntry;
+
+/* A growable list of entries (one band of one binning thread), in triangle order. */
 typedef struct RBin {
-    uint32_t *id;
+    REntry *ent;
     size_t n, cap;
 } RBin;
 
@@ -145,10 +150,12 @@ typedef struct RTri {
 } RTri;
 
 /* Rasterises one screen triangle into rows [y_lo, y_hi) of the buffers.
- * mode 0: depth test and write id; mode 1: count coverage (tests). */
+ * mode 0: depth test and write id; mode 1: count coverage (tests);
+ * mode 2: store the covered pixel and its z in *frag (for a triangle whose
+ * box holds one pixel centre). */
 static inline __attribute__((always_inline)) void
 rast_tri(const RTri *t, int w, int y_lo, int y_hi, bool cull_back, uint32_t id, float *zb,
-         uint32_t *ids, uint32_t *count, int mode)
+         uint32_t *ids, uint32_t *count, REntry *frag, int mode)
 {
     int32_t x0 = t->x[0], y0 = t->y[0], x1 = t->x[1], y1 = t->y[1], x2 = t->x[2], y2 = t->y[2];
     float z0 = t->z[0], z1 = t->z[1], z2 = t->z[2];
@@ -214,7 +221,7 @@ rast_tri(const RTri *t, int w, int y_lo, int y_hi, bool cull_back, uint32_t id, 
         e_dy[k] = -(int64_t)dx * RAST_ONE;
     }
     float dzdx = 0, dzdy = 0, zrow = 0;
-    if (mode == 0) {
+    if (mode != 1) {
         /* the z plane from the fixed-point vertices */
         float fa = (float)area;
         float ex1 = (float)(x1 - x0), ey1 = (float)(y1 - y0);
@@ -238,6 +245,10 @@ rast_tri(const RTri *t, int w, int y_lo, int y_hi, bool cull_back, uint32_t id, 
                         zb[i] = z;
                         ids[i] = id;
                     }
+                } else if (mode == 2) {
+                    frag->id = id;
+                    frag->px = (uint32_t)i;
+                    frag->z = z;
                 } else {
                     count[i]++;
                 }
@@ -266,7 +277,7 @@ rast_cover_count(uint32_t *count, int w, int h, const float *xy, const uint32_t 
             rt.y[k] = (int32_t)lrintf(p[1] * RAST_ONE);
             rt.z[k] = 0;
         }
-        rast_tri(&rt, w, 0, h, false, 0, NULL, NULL, count, 1);
+        rast_tri(&rt, w, 0, h, false, 0, NULL, NULL, count, NULL, 1);
     }
 }
 
@@ -459,7 +470,7 @@ rast_one(RCtx *c, const RMeshInfo *mi, size_t t, int y_lo, int y_hi)
     bool cull = c->sc->cull_back;
     int r = rast_fetch(c, mi, t, vi, &rt);
     if (r == RV_OK) {
-        rast_tri(&rt, c->w, y_lo, y_hi, cull, id, c->zb, c->ids, NULL, 0);
+        rast_tri(&rt, c->w, y_lo, y_hi, cull, id, c->zb, c->ids, NULL, NULL, 0);
         return;
     }
     if (r == RV_BAD) {
@@ -474,27 +485,27 @@ rast_one(RCtx *c, const RMeshInfo *mi, size_t t, int y_lo, int y_hi)
             rt.y[j] = (int32_t)lrint(pl.p[idx[j]][1] * RAST_ONE);
             rt.z[j] = (float)pl.p[idx[j]][2];
         }
-        rast_tri(&rt, c->w, y_lo, y_hi, cull, id, c->zb, c->ids, NULL, 0);
+        rast_tri(&rt, c->w, y_lo, y_hi, cull, id, c->zb, c->ids, NULL, NULL, 0);
     }
 }
 
 static bool
-rast_bin_push(RBin *b, uint32_t id)
+rast_bin_push(RBin *b, uint32_t id, uint32_t px, float z)
 {
     if (b->n == b->cap) {
         size_t ncap = b->cap ? 2 * b->cap : 256;
-        uint32_t *n = alloc_array(ncap, sizeof *n, "triangle bins", NULL);
+        REntry *n = alloc_array(ncap, sizeof *n, "triangle bins", NULL);
         if (!n) {
             return false;
         }
         if (b->n) {
-            memcpy(n, b->id, b->n * sizeof *n);
+            memcpy(n, b->ent, b->n * sizeof *n);
         }
-        alloc_free(b->id);
-        b->id = n;
+        alloc_free(b->ent);
+        b->ent = n;
         b->cap = ncap;
     }
-    b->id[b->n++] = id;
+    b->ent[b->n++] = (REntry){ id, px, z };
     return true;
 }
 
@@ -544,11 +555,22 @@ rast_job_bin(RCtx *c, int k)
             if (area == 0 || (cull && area > 0)) {
                 continue;
             }
+            if (px0 == px1 && py0 == py1) {
+                /* one candidate pixel: rasterise it here, keep a fragment */
+                REntry f = { 0, RAST_NO_PX, 0 };
+                rast_tri(&rt, c->w, 0, c->h, cull, g, NULL, NULL, NULL, &f, 2);
+                if (f.px != RAST_NO_PX &&
+                    !rast_bin_push(&bins[py0 / c->band_h], g, f.px, f.z)) {
+                    atomic_store(&c->failed, 1);
+                    return;
+                }
+                continue;
+            }
             b0 = py0 < 0 ? 0 : (int)(py0 / c->band_h);
             b1 = py1 >= c->h ? c->nbands - 1 : (int)(py1 / c->band_h);
         }
         for (int b = b0; b <= b1; b++) {
-            if (!rast_bin_push(&bins[b], g)) {
+            if (!rast_bin_push(&bins[b], g, RAST_NO_PX, 0)) {
                 atomic_store(&c->failed, 1);
                 return;
             }
@@ -587,7 +609,15 @@ rast_job_raster(RCtx *c, int k)
                 const RBin *bn = &c->bins[(size_t)j * (size_t)c->nbands + (size_t)b];
                 int m = 0;
                 for (size_t i = 0; i < bn->n; i++) {
-                    uint32_t g = bn->id[i];
+                    const REntry *en = &bn->ent[i];
+                    uint32_t g = en->id;
+                    if (en->px != RAST_NO_PX) {
+                        if (en->z < c->zb[en->px]) {
+                            c->zb[en->px] = en->z;
+                            c->ids[en->px] = g;
+                        }
+                        continue;
+                    }
                     while (g >= c->mi[m].toff + c->mi[m].ntri) {
                         m++;
                     }
@@ -882,7 +912,7 @@ rast_ctx_free(RCtx *c)
 {
     if (c->bins) {
         for (size_t i = 0; i < (size_t)c->nthreads * (size_t)c->nbands; i++) {
-            alloc_free(c->bins[i].id);
+            alloc_free(c->bins[i].ent);
         }
         alloc_free(c->bins);
     }
@@ -1022,22 +1052,23 @@ rast_render_depth(Img **rgb, Img **depth, const RastScene *sc, Progress *pg, Err
         double x = (double)(i > RAST_SPEC_N ? RAST_SPEC_N : i) / RAST_SPEC_N;
         c->spec_tab[i] = (float)(sh->specular * pow(x, sh->shininess));
     }
-    /* bands: a few per thread so that the busy middle rows spread out, and
-     * at most RAST_BAND_ROWS rows so that a band's z and id buffers stay in
-     * the core's cache (binning pays for itself on one thread too) */
+    /* bands: a few per thread so that the busy middle rows spread out; one
+     * thread needs no bands (binning costs it more than the cache gains:
+     * measured) */
     if (c->nthreads > c->h) {
         c->nthreads = c->h;
     }
     if (c->nthreads < 1) {
         c->nthreads = 1;
     }
-    int nb = c->nthreads > 1 ? c->nthreads * 6 : 1;
-    c->band_h = (c->h + nb - 1) / nb;
-    int rows_max = (int)(RAST_BAND_PIXELS / (size_t)c->w);
-    rows_max = rows_max < 8 ? 8 : rows_max;
-    c->band_h = c->band_h > rows_max ? rows_max : c->band_h;
-    if (c->band_h < 8) {
-        c->band_h = 8;
+    if (c->nthreads == 1) {
+        c->band_h = c->h;   /* one band: no binning pass */
+    } else {
+        int nb = c->nthreads * 6;
+        c->band_h = (c->h + nb - 1) / nb;
+        if (c->band_h < 8) {
+            c->band_h = 8;
+        }
     }
     c->nbands = (c->h + c->band_h - 1) / c->band_h;
     if (pg) {

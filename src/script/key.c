@@ -9,7 +9,7 @@ typedef struct KeyName {
     int base;
 } KeyName;
 
-/* Canonical names first: key_name() takes the first entry of a base. */
+/* Canonical names first: key_to_name() takes the first entry of a base. */
 static const KeyName key_names[] = {
     { "space", KEYC_SPACE },
     { "enter", KEYC_ENTER },
@@ -165,7 +165,7 @@ key_valid(KeyCode k)
 }
 
 const char *
-key_name(KeyCode k, char *buf, size_t len)
+key_to_name(KeyCode k, char *buf, size_t len)
 {
     if (!key_valid(k)) {
         snprintf(buf, len, "?");

@@ -20,7 +20,7 @@
  *   digit or punctuation (terminals send nothing distinct), ctrl-shift-LETTER
  *   (the same bytes as ctrl-LETTER), ctrl-i and ctrl-m (they are tab and
  *   enter), a modifier given twice.
- * key_name() writes the canonical name; key_parse(key_name(k)) == k for every
+ * key_to_name() writes the canonical name; key_parse(key_to_name(k)) == k for every
  * valid k.
  * Thread safety: all functions are pure.
  */
@@ -68,7 +68,7 @@ int key_parse(const char *s, size_t n, KeyCode *out, Err *e);
 
 /* Writes the canonical name of k into buf (at least KEY_NAME_MAX bytes is
  * always enough) and returns buf; "?" for an invalid code. */
-const char *key_name(KeyCode k, char *buf, size_t len);
+const char *key_to_name(KeyCode k, char *buf, size_t len);
 
 /* True for a code key_parse can produce. */
 bool key_valid(KeyCode k);

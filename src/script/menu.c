@@ -539,7 +539,7 @@ menu_bind_key(Parser *p, MenuContext c, KeyCode k, int col)
     if (*slot) {
         char kn[KEY_NAME_MAX];
         menu_err(p, col, "key '%s' is already bound in context %s on line %d",
-                 key_name(k, kn, sizeof kn), menu_ctx_names[c], *slot);
+                 key_to_name(k, kn, sizeof kn), menu_ctx_names[c], *slot);
     } else {
         *slot = p->line;
     }
@@ -805,7 +805,7 @@ menu_place(Parser *p, int level, const char *what, KeyCode key, int key_col)
             if (p->used[level][i] == key) {
                 char kn[KEY_NAME_MAX];
                 menu_err(p, key_col, "hot key '%s' is already used in this menu on line %d",
-                         key_name(key, kn, sizeof kn), p->used_line[level][i]);
+                         key_to_name(key, kn, sizeof kn), p->used_line[level][i]);
                 return parent;
             }
         }
@@ -1715,7 +1715,7 @@ static void
 buf_key(Buf *b, KeyCode k)
 {
     char kn[KEY_NAME_MAX];
-    buf_printf(b, "%s", key_name(k, kn, sizeof kn));
+    buf_printf(b, "%s", key_to_name(k, kn, sizeof kn));
 }
 
 static void

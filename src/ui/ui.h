@@ -33,6 +33,13 @@ typedef struct UiWin {
     bool dirty;              /* the image must be sent again */
     /* where the image landed, for mapping the crosshair (pixels) */
     int px_w, px_h;
+    int cx, cy;              /* UIW_IMAGE: the cursor, in image pixels */
+    /* UIW_PLOT: the data, drawn anew at the window's size */
+    double *plot_x, *plot_y; /* owned */
+    int plot_n;
+    int plot_style;          /* PlotStyle */
+    char plot_xlabel[48], plot_ylabel[48];
+    char source[160];        /* how it was made, for the journal: "FILE --axis A --index N" */
 } UiWin;
 
 enum { UI_MAX_WINS = 24 };
@@ -50,12 +57,20 @@ typedef struct Ui {
     bool quit, relayout, full_redraw;
     char status[ERR_MSG_MAX + 64];
     const char *journal;     /* file the session's command lines go to, or NULL */
+    void *journal_fp;        /* FILE *, opened for appending */
+    struct Menu *menu;       /* owned: the menu script */
+    struct Sched *sched;     /* owned: the job scheduler */
+    int jobs_win;            /* index of the job list window, -1 when closed */
+    double picks[64][2];     /* points placed with Enter, image pixels of the focused window */
+    int n_picks;
+    int n_results;           /* numbering of result windows */
 } Ui;
 
 typedef struct UiOpts {
     const char *path;        /* scan to open, may be NULL */
     UiGfx gfx;               /* UI_GFX_COUNT = probe */
     const char *journal;
+    const char *keymap;      /* "anamica" (default) or "vi", or a path to a .menu file */
 } UiOpts;
 
 /* Runs the TUI until the user quits; returns an exit status. */

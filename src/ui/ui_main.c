@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <termios.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "../alg/oslice.h"
@@ -13,25 +14,26 @@
 #include "../core/orient.h"
 #include "../io/vio.h"
 #include "../out/out_png.h"
-#include "ui.h"
+#include "ui_int.h"
 
-Img *ui_view_slice(Ui *ui, const UiWin *w);
-void ui_view_draw(Ui *ui, UiWin *w);
+#ifndef ANAMICA_KEYMAPS_DIR
+#define ANAMICA_KEYMAPS_DIR "/usr/local/share/anamica/keymaps"
+#endif
 
+/* Keys that work whatever the script binds (it may rebind them first). */
 static const char *const ui_help_lines[] = {
-    "anamica - keys",
+    "anamica - F10 opens the menus; every key of a menu item is shown there",
     "",
-    "  arrows        move the crosshair in the focused slice view",
-    "  PgUp PgDn     previous / next slice in the focused view",
+    "  arrows        move the crosshair / cursor in the focused window",
+    "  PgUp PgDn     next / previous slice in the focused view",
+    "  Enter         place a point (profiles, regions); Backspace removes it",
     "  Tab           focus the next window",
-    "  w W           narrower / wider display window",
-    "  l L           lower / higher display level",
-    "  s             stow the focused window in the tray",
-    "  1 .. 9        bring tray window N back",
+    "  w W  l L      narrower / wider window, lower / higher level",
+    "  s             stow the focused window in the tray; 1..9 brings one back",
     "  x             close the focused window",
     "  S             save the focused window as PNG (current folder)",
-    "  r             redraw the screen",
-    "  ? F1          this help;  q  quit",
+    "  F9            job list; in it x cancels the newest running job",
+    "  r             redraw;  ? F1  this help;  q  quit",
 };
 
 static void
@@ -40,7 +42,7 @@ ui_status(Ui *ui, const char *fmt, const char *arg)
     snprintf(ui->status, sizeof ui->status, fmt, arg);
 }
 
-static int
+int
 ui_open(Ui *ui, const char *path)
 {
     Err e;
@@ -79,8 +81,16 @@ ui_open(Ui *ui, const char *path)
     return ERR_OK;
 }
 
+void
+ui_dirty_all(Ui *ui)
+{
+    for (int i = 0; i < ui->n_wins; i++) {
+        ui->wins[i]->dirty = true;
+    }
+}
+
 /* Moves the crosshair by (dx, dy) pixels of the focused slice view. */
-static void
+void
 ui_cross_move(Ui *ui, UiWin *w, int dx, int dy, int dslice)
 {
     if (!ui->vol || w->kind != UIW_SLICE) {
@@ -225,19 +235,82 @@ ui_draw_frame(Ui *ui)
     wnoutrefresh(stdscr);
 }
 
+static MenuContext
+ui_context(const Ui *ui)
+{
+    const UiWin *w = (ui->focus >= 0 && ui->focus < ui->n_wins) ? ui->wins[ui->focus] : NULL;
+    if (!w) {
+        return MENU_CTX_GLOBAL;
+    }
+    switch (w->kind) {
+    case UIW_SLICE: case UIW_IMAGE: return MENU_CTX_IMAGE;
+    case UIW_JOBS: return MENU_CTX_JOBLIST;
+    default: return MENU_CTX_GLOBAL;
+    }
+}
+
+/* Runs what the script binds to k: the focused context's bindings, then the
+ * global ones, then the menu items' accelerators.  False when unbound. */
+static bool
+ui_dispatch(Ui *ui, KeyCode k)
+{
+    const Menu *m = ui->menu;
+    MenuContext ctx = ui_context(ui);
+    const MenuArg *args = NULL;
+    int n_args = 0, op = -1, form = -1;
+    for (int pass = 0; pass < 2 && op < 0; pass++) {
+        MenuContext want = pass == 0 ? ctx : MENU_CTX_GLOBAL;
+        for (int i = 0; i < m->n_binds; i++) {
+            if (m->binds[i].ctx == want && m->binds[i].key == k) {
+                op = m->binds[i].op;
+                args = m->binds[i].args;
+                n_args = m->binds[i].n_args;
+                form = m->binds[i].form;
+                break;
+            }
+        }
+    }
+    for (int i = 0; i < m->n_entries && op < 0; i++) {
+        const MenuEntry *en = &m->entries[i];
+        if (en->kind == MENU_ITEM && en->accel == k) {
+            op = en->op;
+            args = en->args;
+            n_args = en->n_args;
+            form = en->form;
+        }
+    }
+    if (op < 0) {
+        return false;
+    }
+    UiArgs a;
+    memset(&a, 0, sizeof a);
+    for (int i = 0; i < n_args; i++) {
+        ui_args_add(&a, args[i].name, args[i].value);
+    }
+    if (form < 0 || ui_form(ui, &m->forms[form], &a)) {
+        ui_op_run(ui, op, &a);
+    }
+    return true;
+}
+
 static void
 ui_key(Ui *ui, int ch)
 {
+    KeyCode k = ui_key_from_curses(ch);
+    if (k != KEYC_NONE && ui_dispatch(ui, k)) {
+        return;
+    }
+    /* built-in keys for what the script leaves unbound */
     UiWin *w = ui->focus >= 0 && ui->focus < ui->n_wins ? ui->wins[ui->focus] : NULL;
     switch (ch) {
     case 'q':
         ui->quit = true;
         break;
     case '\t':
-        for (int k = 1; k <= ui->n_wins; k++) {
-            int i = (ui->focus + k) % ui->n_wins;
-            if (!ui->wins[i]->stowed) {
-                ui->focus = i;
+        for (int i = 1; i <= ui->n_wins; i++) {
+            int j = (ui->focus + i) % ui->n_wins;
+            if (!ui->wins[j]->stowed) {
+                ui->focus = j;
                 break;
             }
         }
@@ -272,9 +345,13 @@ ui_key(Ui *ui, int ch)
             ui_save_png(ui, w);
         }
         break;
-    case '?': case KEY_F(1): {
-        UiWin *h = ui_win_add(ui, UIW_HELP, "help");
-        (void)h;
+    case '?': case KEY_F(1):
+        ui_win_add(ui, UIW_HELP, "help");
+        break;
+    case KEY_F(10): {
+        UiArgs a;
+        memset(&a, 0, sizeof a);
+        ui_op_run(ui, menu_op_find(optable_ops, optable_n_ops, "menu"), &a);
         break;
     }
     case 'r': case KEY_RESIZE:
@@ -282,9 +359,9 @@ ui_key(Ui *ui, int ch)
         break;
     default:
         if (ch >= '1' && ch <= '9') {
-            int k = 0;
+            int n = 0;
             for (int i = 0; i < ui->n_wins; i++) {
-                if (ui->wins[i]->stowed && ++k == ch - '0') {
+                if (ui->wins[i]->stowed && ++n == ch - '0') {
                     ui->wins[i]->stowed = false;
                     ui->focus = i;
                     ui->relayout = true;
@@ -295,14 +372,113 @@ ui_key(Ui *ui, int ch)
     }
 }
 
+/* The job list: name, progress bar, elapsed time, state. */
+static void
+ui_draw_jobs(Ui *ui, const UiWin *w)
+{
+    WINDOW *bw = newwin(w->h - 2, w->w - 2, w->y + 1, w->x + 1);
+    if (!bw) {
+        return;
+    }
+    SchedInfo info[64];
+    int n = sched_snapshot(ui->sched, info, 64);
+    n = n > 64 ? 64 : n;
+    int rows = w->h - 2, first = n > rows ? n - rows : 0, bar = w->w - 40;
+    bar = bar < 5 ? 5 : (bar > 30 ? 30 : bar);
+    for (int i = first, r = 0; i < n; i++, r++) {
+        int fill = (int)(info[i].fraction * bar + 0.5);
+        mvwprintw(bw, r, 0, "%-9s [%.*s%*s] %5.1fs  %.*s", job_state_name(info[i].state), fill,
+                  "##############################", bar - fill, "", info[i].elapsed_s,
+                  w->w - bar - 26 > 0 ? w->w - bar - 26 : 0, info[i].name);
+    }
+    if (n == 0) {
+        mvwprintw(bw, 0, 0, "no jobs yet: Image > Filter, Calculate ... start them");
+    }
+    wnoutrefresh(bw);
+    delwin(bw);
+}
+
+static int
+ui_menu_load(Ui *ui, const char *keymap)
+{
+    Err e;
+    err_clear(&e);
+    char path[1200];
+    const char *name = keymap ? keymap : "anamica";
+    struct stat st;
+    if (strchr(name, '/') || (strlen(name) > 5 && strcmp(name + strlen(name) - 5, ".menu") == 0)) {
+        snprintf(path, sizeof path, "%s", name);
+    } else {
+        char file[300];
+        snprintf(file, sizeof file, "%s.menu", name);
+        /* the shipped scripts: $ANAMICA_KEYMAPS, else beside the program (the
+         * source tree's keymaps/ or PREFIX/share/anamica/keymaps), else the
+         * install folder compiled in */
+        const char *dir = getenv("ANAMICA_KEYMAPS");
+        char exe[1024], cand[1100];
+        ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+        if (!dir && n > 0) {
+            exe[n] = '\0';
+            char *slash = strrchr(exe, '/');
+            if (slash) {
+                *slash = '\0';
+            }
+            static const char *const rel[] = { "/../keymaps", "/../share/anamica/keymaps" };
+            for (int i = 0; i < 2 && !dir; i++) {
+                snprintf(cand, sizeof cand, "%s%s", exe, rel[i]);
+                if (stat(cand, &st) == 0 && S_ISDIR(st.st_mode)) {
+                    dir = cand;
+                }
+            }
+        }
+        if (!dir) {
+            dir = ANAMICA_KEYMAPS_DIR;
+        }
+        if (menu_find(path, sizeof path, file, dir, &e)) {
+            fprintf(stderr, "anamica: %s\n", e.msg);
+            return 1;
+        }
+    }
+    MenuErrors errs;
+    memset(&errs, 0, sizeof errs);
+    if (menu_load(&ui->menu, path, optable_ops, optable_n_ops, &errs, &e)) {
+        for (int i = 0; i < errs.n; i++) {
+            fprintf(stderr, "%s\n", errs.v[i].text);
+        }
+        fprintf(stderr, "anamica: %s\n", e.msg);
+        menu_errors_free(&errs);
+        return 1;
+    }
+    menu_errors_free(&errs);
+    return 0;
+}
+
 int
 ui_run(const UiOpts *o)
 {
+    Err e;
     Ui *ui = calloc(1, sizeof *ui);
     if (!ui) {
         return 1;
     }
     ui->journal = o->journal;
+    ui->jobs_win = -1;
+    if (ui_menu_load(ui, o->keymap)) {
+        free(ui);
+        return 1;
+    }
+    if (sched_new(&ui->sched, 0, &e)) {
+        fprintf(stderr, "anamica: %s\n", e.msg);
+        menu_free(ui->menu);
+        free(ui);
+        return 1;
+    }
+    if (o->journal) {
+        ui->journal_fp = fopen(o->journal, "a");
+        if (!ui->journal_fp) {
+            fprintf(stderr, "anamica: %s: cannot open the journal for appending\n", o->journal);
+        }
+    }
     /* probe before curses owns the terminal; late replies are swallowed */
     term_probe(&ui->caps, STDIN_FILENO, STDOUT_FILENO, 250);
     usleep(30000);
@@ -310,9 +486,10 @@ ui_run(const UiOpts *o)
     ui->gfx = o->gfx != UI_GFX_COUNT ? o->gfx : ui->caps.sixel ? UI_GFX_SIXEL : UI_GFX_CELLS;
     ui->max_px_w = ui->caps.max_px_w > 0 ? ui->caps.max_px_w : 1000;
     ui->max_px_h = ui->caps.max_px_h > 0 ? ui->caps.max_px_h : 1000;
-    snprintf(ui->status, sizeof ui->status, "graphics: %s", ui_gfx_name(ui->gfx));
-    if (o->path) {
-        ui_open(ui, o->path);
+    snprintf(ui->status, sizeof ui->status, "graphics: %s; F10 menus, ? keys",
+             ui_gfx_name(ui->gfx));
+    if (o->path && ui_open(ui, o->path) == ERR_OK) {
+        ui_journal(ui, "anamica info %s", o->path);
     }
     setlocale(LC_CTYPE, "");
     initscr();
@@ -321,17 +498,23 @@ ui_run(const UiOpts *o)
     keypad(stdscr, TRUE);
     curs_set(0);
     nodelay(stdscr, TRUE);
+    set_escdelay(25);
     ui->relayout = true;
     while (!ui->quit) {
         if (ui->relayout) {
             ui_layout(ui, LINES, COLS);
             clear();
-            for (int i = 0; i < ui->n_wins; i++) {
-                ui->wins[i]->dirty = true;
-            }
+            ui_dirty_all(ui);
             ui->relayout = false;
         }
         ui_draw_frame(ui);
+        int counts[JOB_STATE_COUNT];
+        sched_counts(ui->sched, counts);
+        for (int i = 0; i < ui->n_wins; i++) {
+            if (ui->wins[i]->kind == UIW_JOBS && !ui->wins[i]->stowed) {
+                ui_draw_jobs(ui, ui->wins[i]);
+            }
+        }
         doupdate();
         fflush(stdout);
         for (int i = 0; i < ui->n_wins; i++) {
@@ -341,17 +524,27 @@ ui_run(const UiOpts *o)
                 w->dirty = false;
             }
         }
-        struct pollfd pf = { STDIN_FILENO, POLLIN, 0 };
-        poll(&pf, 1, 500);
+        /* the keyboard and the scheduler's wake pipe, together */
+        struct pollfd pf[2] = { { STDIN_FILENO, POLLIN, 0 }, { sched_wake_fd(ui->sched), POLLIN, 0 } };
+        bool busy = counts[JOB_RUNNING] + counts[JOB_QUEUED] > 0;
+        poll(pf, 2, busy ? 200 : 1000);
+        if (pf[1].revents & POLLIN) {
+            ui_jobs_collect(ui);
+        }
         int ch;
-        while ((ch = getch()) != ERR) {
+        while ((ch = getch()) != ERR && !ui->quit) {
             ui_key(ui, ch);
         }
     }
     endwin();
+    sched_free(ui->sched);
     while (ui->n_wins) {
         ui_win_close(ui, ui->n_wins - 1);
     }
+    if (ui->journal_fp) {
+        fclose(ui->journal_fp);
+    }
+    menu_free(ui->menu);
     vol_unref(ui->vol);
     free(ui);
     return 0;

@@ -6,7 +6,8 @@
 #include "../alg/oslice.h"
 #include "../alg/zoom.h"
 #include "../core/draw.h"
-#include "ui.h"
+#include "../out/plot.h"
+#include "ui_int.h"
 
 /* Physical height of a raster pixel over its width: 1 for sixel, about 1
  * for half-block cells (a cell is roughly twice as tall as wide). */
@@ -71,8 +72,6 @@ ui_view_to_pixel(const Img *im, const double p[3], double *x, double *y)
     *y = (d[0] * im->uy[0] + d[1] * im->uy[1] + d[2] * im->uy[2]) / vv;
 }
 
-Img *ui_view_slice(Ui *ui, const UiWin *w);
-
 /* The slice a slice window shows now (through the crosshair). */
 Img *
 ui_view_slice(Ui *ui, const UiWin *w)
@@ -84,7 +83,58 @@ ui_view_slice(Ui *ui, const UiWin *w)
     return im;
 }
 
-void ui_view_draw(Ui *ui, UiWin *w);
+bool
+ui_view_cross_px(Ui *ui, const UiWin *w, int *x, int *y)
+{
+    if (!ui->vol || w->kind != UIW_SLICE) {
+        return false;
+    }
+    Img *im = ui_view_slice(ui, w);
+    if (!im) {
+        return false;
+    }
+    double ijk[3] = { (double)ui->cross[0], (double)ui->cross[1], (double)ui->cross[2] }, p[3];
+    double fx, fy;
+    vol_index_to_ras(ui->vol, ijk, p);
+    ui_view_to_pixel(im, p, &fx, &fy);
+    *x = (int)lround(fx);
+    *y = (int)lround(fy);
+    img_free(im);
+    return true;
+}
+
+/* A plot drawn at the window's size: at its true pixels for sixel, at
+ * screen pixels and then averaged down to half-block cells otherwise. */
+static void
+ui_view_plot(Ui *ui, UiWin *w, Pix *r)
+{
+    Err e;
+    Plot pl;
+    plot_init(&pl);
+    pl.title = w->title;
+    pl.xlabel = w->plot_xlabel;
+    pl.ylabel = w->plot_ylabel;
+    if (plot_add(&pl, NULL, w->plot_x, w->plot_y, w->plot_n, (PlotStyle)w->plot_style, &e)) {
+        return;
+    }
+    int pw = ui->gfx == UI_GFX_SIXEL ? r->w : r->w * ui->caps.cell_w;
+    int ph = ui->gfx == UI_GFX_SIXEL ? r->h : r->h * ui->caps.cell_h / 2;
+    Pix *p = NULL;
+    if (plot_render(&p, &pl, pw, ph, &e)) {
+        return;
+    }
+    for (int y = 0; y < r->h; y++) {
+        for (int x = 0; x < r->w; x++) {
+            int sx = (int)((x + 0.5) * p->w / r->w), sy = (int)((y + 0.5) * p->h / r->h);
+            const uint8_t *s = p->data + ((size_t)sy * (size_t)p->w + (size_t)sx) * (size_t)p->nc;
+            uint8_t *d = r->data + ((size_t)y * (size_t)r->w + (size_t)x) * 3;
+            for (int c = 0; c < 3; c++) {
+                d[c] = s[p->nc == 3 ? c : 0];
+            }
+        }
+    }
+    pix_free(p);
+}
 
 /* Makes the window's raster and sends it to the terminal. */
 void
@@ -95,6 +145,12 @@ ui_view_draw(Ui *ui, UiWin *w)
     int cw, ch;
     Pix *r = ui_win_raster(ui, w, &cw, &ch);
     if (!r) {
+        return;
+    }
+    if (w->kind == UIW_PLOT) {
+        ui_view_plot(ui, w, r);
+        ui_gfx_put(ui, r, w->y + 1, w->x + 1);
+        pix_free(r);
         return;
     }
     Img *im = NULL;
@@ -112,6 +168,14 @@ ui_view_draw(Ui *ui, UiWin *w)
     if (im && ui_view_fit(ui, r, im, lo, hi, off, sc) == ERR_OK) {
         w->px_w = r->w;
         w->px_h = r->h;
+        if (w->kind == UIW_IMAGE && ui->wins[ui->focus] == w) {
+            /* the cursor, for probes and picks */
+            int rx = (int)lround(off[0] + (w->cx + 0.5) * sc[0] - 0.5);
+            int ry = (int)lround(off[1] + (w->cy + 0.5) * sc[1] - 0.5);
+            int arm = ui->gfx == UI_GFX_SIXEL ? 6 : 1;
+            draw_line(r, rx - arm, ry, rx + arm, ry, green);
+            draw_line(r, rx, ry - arm, rx, ry + arm, green);
+        }
         if (w->kind == UIW_SLICE) {
             double ijk[3] = { (double)ui->cross[0], (double)ui->cross[1], (double)ui->cross[2] };
             double p[3], x, y;

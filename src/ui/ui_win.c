@@ -37,6 +37,8 @@ ui_win_close(Ui *ui, int idx)
         return;
     }
     img_free(ui->wins[idx]->img);
+    free(ui->wins[idx]->plot_x);
+    free(ui->wins[idx]->plot_y);
     free(ui->wins[idx]);
     memmove(ui->wins + idx, ui->wins + idx + 1, (size_t)(ui->n_wins - idx - 1) * sizeof ui->wins[0]);
     ui->n_wins--;

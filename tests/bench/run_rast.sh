@@ -7,17 +7,26 @@ B=${1:-build}
 PY=/usr/bin/python3
 MESH="$B/bench_rast.ply"
 "$B/bench_rast" --ply "$MESH" --png "$B/bench_rast.png" --threads 1,2 > "$B/bench-rast.txt" || exit 0
+MESH2="$B/bench_rast_ch2.ply"
+if [ -f samples/ch2.nii.gz ]; then
+    # the real head: the skin isosurface of ch2 (1.28 M triangles)
+    "$B/bench_rast" --vol samples/ch2.nii.gz --level 40.5 --ply "$MESH2" \
+        --png "$B/bench_rast_ch2.png" --threads 1,2 >> "$B/bench-rast.txt" || true
+fi
 peer_ok=0
 if [ -x "$PY" ] && "$PY" -c "import vtk" 2>/dev/null && command -v xvfb-run >/dev/null 2>&1; then
     peer_ok=1
 fi
 : > "$B/bench-rast-peer.txt"
 while read -r name input th ms; do
+    m=$MESH
+    case $input in ch2*) m=$MESH2 ;; esac
+    pm=""
     if [ $peer_ok = 1 ]; then
-        LP_NUM_THREADS=$th xvfb-run -a "$PY" tests/bench/peer_rast.py "$MESH" 800 600 "$th" 9 \
-            >> "$B/bench-rast-peer.txt" 2>/dev/null
+        pm=$(LP_NUM_THREADS=$th xvfb-run -a "$PY" tests/bench/peer_rast.py "$m" 800 600 "$th" 9 \
+            2>/dev/null | tee -a "$B/bench-rast-peer.txt" |
+            awk '$2 == "vtk" && $4 != "skipped:" { print $4; exit }')
     fi
-    pm=$(awk -v t="$th" '$2 == "vtk" && $3 == t && $4 != "skipped:" { print $4; exit }' "$B/bench-rast-peer.txt")
     if [ -n "$pm" ]; then
         ratio=$(awk -v a="$ms" -v b="$pm" 'BEGIN { printf "%.3f", a / b }')
         printf '%-16s %-28s %7s %12s %22s %7s\n' "$name" "$input" "$th" "$ms" "vtk=$pm" "$ratio"
@@ -31,5 +40,5 @@ else
     gl=$(awk '$2 == "vtk" { print $5; exit }' "$B/bench-rast-peer.txt")
     echo "  (vtk GL renderer: ${gl:-unknown}; anamica 2-core goal: under 50 ms)"
 fi
-rm -f "$MESH"
+rm -f "$MESH" "$MESH2"
 exit 0

@@ -6,7 +6,12 @@ build-iso/src/ui/ui_main.o: src/ui/ui_main.c src/ui/../alg/oslice.h \
  src/ui/../io/../core/img.h src/ui/../io/../core/vol.h src/ui/../io/raw.h \
  src/ui/../out/out_png.h src/ui/../out/../core/err.h \
  src/ui/../out/../core/pix.h src/ui/../out/../core/err.h \
- src/ui/../out/../core/img.h src/ui/ui.h src/ui/../core/img.h \
+ src/ui/../out/../core/img.h src/ui/ui_int.h src/ui/../job/sched.h \
+ src/ui/../job/../core/err.h src/ui/../job/job.h \
+ src/ui/../job/../core/progress.h src/ui/../script/key.h \
+ src/ui/../script/../core/err.h src/ui/../script/menu.h \
+ src/ui/../script/key.h src/ui/../script/optable.h \
+ src/ui/../script/menu.h src/ui/ui.h src/ui/../core/img.h \
  src/ui/../core/pix.h src/ui/../core/vol.h src/ui/../out/term.h
 src/ui/../alg/oslice.h:
 src/ui/../alg/../core/err.h:
@@ -27,6 +32,17 @@ src/ui/../out/../core/err.h:
 src/ui/../out/../core/pix.h:
 src/ui/../out/../core/err.h:
 src/ui/../out/../core/img.h:
+src/ui/ui_int.h:
+src/ui/../job/sched.h:
+src/ui/../job/../core/err.h:
+src/ui/../job/job.h:
+src/ui/../job/../core/progress.h:
+src/ui/../script/key.h:
+src/ui/../script/../core/err.h:
+src/ui/../script/menu.h:
+src/ui/../script/key.h:
+src/ui/../script/optable.h:
+src/ui/../script/menu.h:
 src/ui/ui.h:
 src/ui/../core/img.h:
 src/ui/../core/pix.h:

@@ -1,0 +1,27 @@
+build-iso/src/ui/ui_menu.o: src/ui/ui_menu.c src/ui/ui_int.h \
+ src/ui/../job/sched.h src/ui/../job/../core/err.h src/ui/../job/job.h \
+ src/ui/../job/../core/progress.h src/ui/../script/key.h \
+ src/ui/../script/../core/err.h src/ui/../script/menu.h \
+ src/ui/../script/key.h src/ui/../script/optable.h \
+ src/ui/../script/menu.h src/ui/ui.h src/ui/../core/img.h \
+ src/ui/../core/err.h src/ui/../core/pix.h src/ui/../core/img.h \
+ src/ui/../core/vol.h src/ui/../core/mat.h src/ui/../out/term.h
+src/ui/ui_int.h:
+src/ui/../job/sched.h:
+src/ui/../job/../core/err.h:
+src/ui/../job/job.h:
+src/ui/../job/../core/progress.h:
+src/ui/../script/key.h:
+src/ui/../script/../core/err.h:
+src/ui/../script/menu.h:
+src/ui/../script/key.h:
+src/ui/../script/optable.h:
+src/ui/../script/menu.h:
+src/ui/ui.h:
+src/ui/../core/img.h:
+src/ui/../core/err.h:
+src/ui/../core/pix.h:
+src/ui/../core/img.h:
+src/ui/../core/vol.h:
+src/ui/../core/mat.h:
+src/ui/../out/term.h:

@@ -1,0 +1,805 @@
+/* ui_ops.c - what each operation of the table (src/script/optable.c) does in
+ * the viewer.  Computations run as jobs on the scheduler: the job gets a
+ * copy of its input image and its arguments, never touches curses, and its
+ * result becomes a new window when the UI collects it. */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../alg/calc.h"
+#include "../alg/filt.h"
+#include "../alg/hist.h"
+#include "../alg/histeq.h"
+#include "../alg/iwin.h"
+#include "../alg/oslice.h"
+#include "../alg/pctl.h"
+#include "../alg/probe.h"
+#include "../alg/roi.h"
+#include "../alg/rot.h"
+#include "../alg/zoom.h"
+#include "../core/orient.h"
+#include "../io/vio.h"
+#include "../out/out_png.h"
+#include "../out/plot.h"
+#include "ui_int.h"
+
+void
+ui_args_add(UiArgs *a, const char *name, const char *value)
+{
+    for (int i = 0; i < a->n; i++) {
+        if (strcmp(a->name[i], name) == 0) {
+            snprintf(a->value[i], sizeof a->value[i], "%s", value ? value : "");
+            return;
+        }
+    }
+    if (a->n < UI_ARGS_MAX) {
+        snprintf(a->name[a->n], sizeof a->name[0], "%s", name);
+        snprintf(a->value[a->n], sizeof a->value[0], "%s", value ? value : "");
+        a->n++;
+    }
+}
+
+const char *
+ui_arg(const UiArgs *a, const char *name, const char *def)
+{
+    for (int i = 0; i < a->n; i++) {
+        if (strcmp(a->name[i], name) == 0 && a->value[i][0]) {
+            return a->value[i];
+        }
+    }
+    return def;
+}
+
+static double
+ui_arg_num(const UiArgs *a, const char *name, double def)
+{
+    const char *v = ui_arg(a, name, NULL);
+    char *end;
+    double x = v ? strtod(v, &end) : def;
+    return (v && *end == '\0' && isfinite(x)) ? x : def;
+}
+
+void
+ui_journal(Ui *ui, const char *fmt, ...)
+{
+    FILE *fp = ui->journal_fp;
+    if (!fp) {
+        return;
+    }
+    va_list ap;
+    va_start(ap, fmt);
+    vfprintf(fp, fmt, ap);
+    va_end(ap);
+    fputc('\n', fp);
+    fflush(fp); /* the journal survives a crash line by line */
+}
+
+static void
+ui_say(Ui *ui, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void
+ui_say(Ui *ui, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(ui->status, sizeof ui->status, fmt, ap);
+    va_end(ap);
+}
+
+Img *
+ui_focus_img(Ui *ui, UiWin **win)
+{
+    Err e;
+    UiWin *w = (ui->focus >= 0 && ui->focus < ui->n_wins) ? ui->wins[ui->focus] : NULL;
+    if (win) {
+        *win = w;
+    }
+    if (!w) {
+        return NULL;
+    }
+    if (w->kind == UIW_SLICE && ui->vol) {
+        return ui_view_slice(ui, w);
+    }
+    if (w->kind == UIW_IMAGE && w->img) {
+        return img_dup(w->img, &e);
+    }
+    return NULL;
+}
+
+/* "FILE --axis A --index N" or the window's own source, for the journal. */
+static void
+ui_source(Ui *ui, const UiWin *w, char *buf, size_t len)
+{
+    if (w && w->kind == UIW_SLICE && ui->vol) {
+        int va = oslice_voxel_axis(ui->vol, (OsliceAxis)w->axis);
+        snprintf(buf, len, "%.100s --axis %s --index %ld", ui->path,
+                 oslice_axis_name((OsliceAxis)w->axis),
+                 ui->cross[va]);
+    } else if (w && w->source[0]) {
+        snprintf(buf, len, "%s", w->source);
+    } else {
+        snprintf(buf, len, "IN");
+    }
+}
+
+/* The cursor of the focused window in its image's pixels. */
+static bool
+ui_cursor(Ui *ui, UiWin *w, int *x, int *y)
+{
+    if (!w) {
+        return false;
+    }
+    if (w->kind == UIW_SLICE) {
+        return ui_view_cross_px(ui, w, x, y);
+    }
+    if (w->kind == UIW_IMAGE && w->img) {
+        *x = w->cx;
+        *y = w->cy;
+        return true;
+    }
+    return false;
+}
+
+/* ---- image jobs ---- */
+
+typedef struct UiImgJob {
+    int op;              /* index into optable_ops */
+    Img *in;             /* owned */
+    UiArgs args;
+    char title[80], source[160];
+} UiImgJob;
+
+typedef struct UiImgResult {
+    Img *img;
+    char title[80], source[160];
+} UiImgResult;
+
+static void
+ui_img_job_free(void *p)
+{
+    UiImgJob *j = p;
+    if (j) {
+        img_free(j->in);
+        free(j);
+    }
+}
+
+static void
+ui_img_result_free(void *p)
+{
+    UiImgResult *r = p;
+    if (r) {
+        img_free(r->img);
+        free(r);
+    }
+}
+
+static bool
+ui_parse_range(const char *s, double *lo, double *hi)
+{
+    return s && s[0] && strchr(s + 1, ':') && sscanf(s, "%lf", lo) == 1
+        && sscanf(strchr(s + 1, ':') + 1, "%lf", hi) == 1 && *hi > *lo;
+}
+
+static int
+ui_img_job_run(void **out, void *ctx, Progress *pg, Err *e)
+{
+    UiImgJob *j = ctx;
+    const char *op = optable_ops[j->op].name;
+    const UiArgs *a = &j->args;
+    Img *r = NULL;
+    int rc = ERR_OK;
+    if (strcmp(op, "filter") == 0) {
+        const char *f = ui_arg(a, "op", "gaussian");
+        if (strcmp(f, "gaussian") == 0) {
+            rc = filt_gauss(&r, j->in, ui_arg_num(a, "sigma", 1), e);
+        } else if (strcmp(f, "lowpass") == 0) {
+            rc = filt_lowpass(&r, j->in, (int)ui_arg_num(a, "size", 3), e);
+        } else if (strcmp(f, "invgauss") == 0) {
+            rc = filt_invgauss(&r, j->in, ui_arg_num(a, "sigma", 1), ui_arg_num(a, "amount", 1),
+                               e);
+        } else if (strcmp(f, "highpass") == 0) {
+            rc = filt_highpass(&r, j->in, (int)ui_arg_num(a, "size", 3), e);
+        } else if (strcmp(f, "sobel") == 0) {
+            const char *c = ui_arg(a, "component", "mag");
+            rc = filt_sobel(&r, j->in, c[0] == 'x' ? FILT_SOBEL_X : c[0] == 'y' ? FILT_SOBEL_Y
+                                                                  : FILT_SOBEL_MAG, e);
+        } else if (strcmp(f, "laplacian") == 0) {
+            rc = filt_laplace(&r, j->in, (int)ui_arg_num(a, "neighbours", 4), e);
+        } else {
+            rc = err_set(e, ERR_USAGE, "unknown filter '%s'", f);
+        }
+    } else if (strcmp(op, "calc") == 0) {
+        const char *names[1] = { "a" };
+        const Img *imgs[1] = { j->in };
+        rc = calc_run(&r, ui_arg(a, "expr", "b = a"), names, imgs, 1, e);
+    } else if (strcmp(op, "equalize") == 0) {
+        double lo, hi;
+        rc = ui_parse_range(ui_arg(a, "range", NULL), &lo, &hi) ? histeq_range(&r, j->in, lo, hi, e)
+                                                                : histeq_img(&r, j->in, e);
+    } else if (strcmp(op, "zoom") == 0) {
+        int w = 0, h = 0;
+        if (sscanf(ui_arg(a, "size", ""), "%dx%d", &w, &h) != 2 || w < 1 || h < 1) {
+            rc = err_set(e, ERR_USAGE, "zoom: size must be WxH, e.g. 512x512");
+        } else {
+            rc = zoom_bilinear(&r, j->in, w, h, e);
+        }
+    } else if (strcmp(op, "rotate") == 0) {
+        rc = rot_quarter(&r, j->in, (int)ui_arg_num(a, "quarter-turns", 1), e);
+    } else if (strcmp(op, "window") == 0) {
+        double lo, hi;
+        size_t kept;
+        if (!ui_parse_range(ui_arg(a, "range", NULL), &lo, &hi)) {
+            rc = err_set(e, ERR_USAGE, "window: range must be LO:HI with LO < HI");
+        } else {
+            rc = iwin_apply(&r, j->in, lo, hi, strcmp(ui_arg(a, "outside", "no"), "yes") == 0,
+                            &kept, e);
+        }
+    } else if (strcmp(op, "roi") == 0) {
+        static const char *const kinds[] = { "rect", "poly", "circle", "bspline" };
+        const char *shape = ui_arg(a, "shape", "rect");
+        int k = 0;
+        while (k < 4 && strcmp(kinds[k], shape) != 0) {
+            k++;
+        }
+        Roi *roi = NULL;
+        if (k == 4) {
+            rc = err_set(e, ERR_USAGE, "roi: unknown shape '%s'", shape);
+        } else if ((rc = roi_parse(&roi, (RoiKind)k, ui_arg(a, "region", ""), e)) == ERR_OK) {
+            size_t count;
+            rc = roi_apply(&r, j->in, roi, strcmp(ui_arg(a, "outside", "no"), "yes") == 0,
+                           strcmp(ui_arg(a, "crop", "no"), "yes") == 0, NULL, &count, e);
+        }
+        roi_free(roi);
+    } else {
+        rc = err_set(e, ERR_UNSUPPORTED, "%s does not run as an image job", op);
+    }
+    if (rc == ERR_OK && progress_cancelled(pg)) {
+        img_free(r);
+        return ERR_CANCELLED;
+    }
+    if (rc) {
+        img_free(r);
+        return rc;
+    }
+    UiImgResult *res = calloc(1, sizeof *res);
+    if (!res) {
+        img_free(r);
+        return err_set(e, ERR_NOMEM, "out of memory");
+    }
+    res->img = r;
+    snprintf(res->title, sizeof res->title, "%s", j->title);
+    snprintf(res->source, sizeof res->source, "%s", j->source);
+    *out = res;
+    return ERR_OK;
+}
+
+static void
+ui_img_job_submit(Ui *ui, int op, const UiArgs *args)
+{
+    Err e;
+    UiWin *w;
+    Img *in = ui_focus_img(ui, &w);
+    if (!in) {
+        ui_say(ui, "%s: focus an image or slice window first (Tab)", optable_ops[op].name);
+        return;
+    }
+    UiImgJob *j = calloc(1, sizeof *j);
+    if (!j) {
+        img_free(in);
+        return;
+    }
+    j->op = op;
+    j->in = in;
+    j->args = *args;
+    const char *name = optable_ops[op].name;
+    const char *detail = strcmp(name, "filter") == 0 ? ui_arg(args, "op", "")
+                       : strcmp(name, "calc") == 0 ? ui_arg(args, "expr", "") : "";
+    snprintf(j->title, sizeof j->title, "%d %s%s%s of %.30s", ++ui->n_results, name,
+             detail[0] ? " " : "", detail, w->title);
+    char src[160];
+    ui_source(ui, w, src, sizeof src);
+    /* the journal line: the same operation as a batch command */
+    char line[1024];
+    int n = snprintf(line, sizeof line, "anamica %s", name);
+    if (strcmp(name, "calc") == 0) {
+        n += snprintf(line + n, sizeof line - (size_t)n, " '%s' a=%s", ui_arg(args, "expr", ""),
+                      src);
+    } else {
+        n += snprintf(line + n, sizeof line - (size_t)n, " %s", src);
+        for (int i = 0; i < args->n && n < (int)sizeof line - 64; i++) {
+            if (args->value[i][0]) {
+                n += snprintf(line + n, sizeof line - (size_t)n, " --%s %s", args->name[i],
+                              args->value[i]);
+            }
+        }
+    }
+    snprintf(line + n, sizeof line - (size_t)n, " -o result%d.mha", ui->n_results);
+    snprintf(j->source, sizeof j->source, "result%d.mha", ui->n_results);
+    Job *job = job_new(j->title, ui_img_job_run, j, ui_img_job_free, ui_img_result_free, &e);
+    if (!job) {
+        ui_img_job_free(j);
+        ui_say(ui, "%s", e.msg);
+        return;
+    }
+    if (sched_submit(ui->sched, job, &e)) {
+        ui_say(ui, "%s", e.msg);
+    } else {
+        ui_say(ui, "started: %s", job_name(job));
+        ui_journal(ui, "%s", line);
+    }
+    job_unref(job);
+}
+
+void
+ui_jobs_collect(Ui *ui)
+{
+    Err e;
+    sched_wake_drain(ui->sched);
+    Job *j;
+    while ((j = sched_completed_pop(ui->sched)) != NULL) {
+        JobState st = job_state(j);
+        if (st == JOB_DONE) {
+            UiImgResult *r = job_take_result(j);
+            if (r) {
+                UiWin *w = ui_win_add(ui, UIW_IMAGE, r->title);
+                if (w) {
+                    w->img = r->img;
+                    r->img = NULL;
+                    snprintf(w->source, sizeof w->source, "%s", r->source);
+                    if (pctl_img(w->img, 0.5, 99.5, &w->lo, &w->hi, &e) || !(w->hi > w->lo)) {
+                        w->hi = w->lo + 1;
+                    }
+                    w->cx = w->img->w / 2;
+                    w->cy = w->img->h / 2;
+                }
+                ui_img_result_free(r);
+                ui_say(ui, "done: %s (%.2f s)", job_name(j), job_elapsed(j));
+            }
+        } else if (st == JOB_FAILED) {
+            ui_say(ui, "%s failed: %s", job_name(j), job_err(j)->msg);
+        } else if (st == JOB_CANCELLED) {
+            ui_say(ui, "cancelled: %s", job_name(j));
+        }
+        job_unref(j);
+    }
+    ui->full_redraw = true;
+}
+
+/* ---- plots ---- */
+
+static void
+ui_plot_window(Ui *ui, const char *title, const double *x, const double *y, int n, int style,
+               const char *xl, const char *yl)
+{
+    UiWin *w = ui_win_add(ui, UIW_PLOT, title);
+    if (!w) {
+        return;
+    }
+    int nx = (style == PLOT_STEPS || style == PLOT_BARS) ? n + 1 : n;
+    w->plot_x = malloc(sizeof(double) * (size_t)nx);
+    w->plot_y = malloc(sizeof(double) * (size_t)n);
+    if (!w->plot_x || !w->plot_y) {
+        ui_say(ui, "out of memory");
+        return;
+    }
+    memcpy(w->plot_x, x, sizeof(double) * (size_t)nx);
+    memcpy(w->plot_y, y, sizeof(double) * (size_t)n);
+    w->plot_n = n;
+    w->plot_style = style;
+    snprintf(w->plot_xlabel, sizeof w->plot_xlabel, "%s", xl);
+    snprintf(w->plot_ylabel, sizeof w->plot_ylabel, "%s", yl);
+}
+
+static bool
+ui_point_arg(const UiArgs *a, const char *name, double *x, double *y)
+{
+    const char *v = ui_arg(a, name, NULL);
+    return v && sscanf(v, "%lf,%lf", x, y) == 2;
+}
+
+static void
+ui_op_probe(Ui *ui, const UiArgs *a)
+{
+    Err e;
+    UiWin *w;
+    Img *im = ui_focus_img(ui, &w);
+    double x, y;
+    int cx, cy;
+    if (!im) {
+        ui_say(ui, "probe: focus an image or slice window first");
+        return;
+    }
+    if (!ui_point_arg(a, "at", &x, &y)) {
+        if (!ui_cursor(ui, w, &cx, &cy)) {
+            img_free(im);
+            return;
+        }
+        x = cx;
+        y = cy;
+    }
+    ProbePoint p;
+    if (probe_point(&p, im, (int)lround(x), (int)lround(y), &e)) {
+        ui_say(ui, "%s", e.msg);
+    } else {
+        ui_say(ui, "probe %d,%d: value %.6g  gradient %.4g %s at %.1f deg", (int)lround(x),
+               (int)lround(y), p.value, p.mag, p.mm ? "/mm" : "/px", p.angle_deg);
+        char src[160];
+        ui_source(ui, w, src, sizeof src);
+        ui_journal(ui, "anamica probe %s --at %d,%d --json", src, (int)lround(x), (int)lround(y));
+    }
+    img_free(im);
+}
+
+static void
+ui_op_profile(Ui *ui, const UiArgs *a)
+{
+    Err e;
+    UiWin *w;
+    Img *im = ui_focus_img(ui, &w);
+    double x0, y0, x1, y1;
+    if (!im) {
+        ui_say(ui, "profile: focus an image or slice window first");
+        return;
+    }
+    if (!ui_point_arg(a, "from", &x0, &y0) || !ui_point_arg(a, "to", &x1, &y1)) {
+        if (ui->n_picks < 2) {
+            ui_say(ui, "profile: place two points with Enter first (or give from and to)");
+            img_free(im);
+            return;
+        }
+        x0 = ui->picks[ui->n_picks - 2][0];
+        y0 = ui->picks[ui->n_picks - 2][1];
+        x1 = ui->picks[ui->n_picks - 1][0];
+        y1 = ui->picks[ui->n_picks - 1][1];
+    }
+    ProbeProfile pr;
+    memset(&pr, 0, sizeof pr);
+    if (probe_profile(&pr, im, x0, y0, x1, y1, (int)ui_arg_num(a, "samples", 0), &e)) {
+        ui_say(ui, "%s", e.msg);
+    } else {
+        char t[80];
+        snprintf(t, sizeof t, "%d profile %.0f,%.0f-%.0f,%.0f", ++ui->n_results, x0, y0, x1, y1);
+        ui_plot_window(ui, t, pr.t, pr.v, pr.n, PLOT_LINES, pr.mm ? "distance (mm)" : "distance (px)",
+                       "value");
+        char src[160];
+        ui_source(ui, w, src, sizeof src);
+        ui_journal(ui, "anamica profile %s --from %g,%g --to %g,%g -o profile%d.png", src, x0, y0,
+                   x1, y1, ui->n_results);
+    }
+    probe_profile_free(&pr);
+    img_free(im);
+}
+
+static void
+ui_op_hist(Ui *ui, const UiArgs *a)
+{
+    Err e;
+    UiWin *w;
+    Img *im = ui_focus_img(ui, &w);
+    if (!im) {
+        ui_say(ui, "hist: focus an image or slice window first");
+        return;
+    }
+    uint8_t *mask = NULL;
+    const char *rect = ui_arg(a, "rect", NULL);
+    Roi *roi = NULL;
+    size_t cnt;
+    if (rect && (roi_parse(&roi, ROI_RECT, rect, &e) || roi_mask(&mask, &cnt, roi, im->w, im->h, &e))) {
+        ui_say(ui, "%s", e.msg);
+        roi_free(roi);
+        img_free(im);
+        return;
+    }
+    double lo = NAN, hi = NAN;
+    ui_parse_range(ui_arg(a, "range", NULL), &lo, &hi);
+    Hist h;
+    memset(&h, 0, sizeof h);
+    if (hist_img(&h, im, mask, (int)ui_arg_num(a, "bins", 64), lo, hi, &e)) {
+        ui_say(ui, "%s", e.msg);
+    } else {
+        double *edges = malloc(sizeof(double) * (size_t)(h.bins + 1));
+        double *cnts = malloc(sizeof(double) * (size_t)h.bins);
+        if (edges && cnts) {
+            for (int i = 0; i <= h.bins; i++) {
+                edges[i] = hist_bin_edge(&h, i);
+            }
+            for (int i = 0; i < h.bins; i++) {
+                cnts[i] = (double)h.count[i];
+            }
+            char t[80];
+            snprintf(t, sizeof t, "%d histogram of %.40s", ++ui->n_results, w->title);
+            ui_plot_window(ui, t, edges, cnts, h.bins, PLOT_BARS, "value", "pixels");
+            ui_say(ui, "histogram: %llu pixels, mean %.4g, sd %.4g", (unsigned long long)h.n,
+                   h.mean, h.sd);
+        }
+        free(edges);
+        free(cnts);
+    }
+    hist_free(&h);
+    free(mask);
+    roi_free(roi);
+    img_free(im);
+}
+
+/* ---- the rest ---- */
+
+static void
+ui_op_level(Ui *ui, const UiArgs *a)
+{
+    Err e;
+    /* CT presets as window width / level in HU */
+    static const struct {
+        const char *name;
+        double lo, hi;
+    } presets[] = {
+        { "bone", -450, 1050 }, { "soft", -160, 240 }, { "brain", 0, 80 }, { "lung", -1350, 150 },
+    };
+    const char *p = ui_arg(a, "preset", "auto");
+    double lo = ui->lo, hi = ui->hi;
+    if (strcmp(p, "auto") == 0) {
+        if (ui->vol) {
+            pctl_vol(ui->vol, 0.5, 99.5, &lo, &hi, &e);
+        }
+    } else if (strcmp(p, "custom") == 0) {
+        lo = ui_arg_num(a, "lo", lo);
+        hi = ui_arg_num(a, "hi", hi);
+    } else {
+        for (size_t i = 0; i < sizeof presets / sizeof presets[0]; i++) {
+            if (strcmp(presets[i].name, p) == 0) {
+                lo = presets[i].lo;
+                hi = presets[i].hi;
+            }
+        }
+    }
+    if (!(hi > lo)) {
+        ui_say(ui, "window: the white value must be above the black one");
+        return;
+    }
+    ui->lo = lo;
+    ui->hi = hi;
+    UiWin *w = ui->focus >= 0 ? ui->wins[ui->focus] : NULL;
+    if (w && w->kind == UIW_IMAGE && strcmp(p, "auto") != 0) {
+        w->lo = lo;
+        w->hi = hi;
+    }
+    ui_dirty_all(ui);
+    ui_say(ui, "window %s: %.5g .. %.5g", p, lo, hi);
+}
+
+static void
+ui_op_save(Ui *ui, const UiArgs *a)
+{
+    Err e;
+    UiWin *w;
+    Img *im = ui_focus_img(ui, &w);
+    if (!im) {
+        ui_say(ui, "save: focus an image or slice window first");
+        return;
+    }
+    const char *path = ui_arg(a, "output", "view.png");
+    double lo = w->kind == UIW_SLICE ? ui->lo : w->lo, hi = w->kind == UIW_SLICE ? ui->hi : w->hi;
+    Pix *p = pix_from_img(im, lo, hi, &e);
+    if (p && out_png_write(path, p, "anamica view (interactive)", &e) == ERR_OK) {
+        ui_say(ui, "saved %s", path);
+        char src[160];
+        ui_source(ui, w, src, sizeof src);
+        ui_journal(ui, "anamica slice %s --window %g:%g -o %s", src, lo, hi, path);
+    } else {
+        ui_say(ui, "%s", e.msg);
+    }
+    pix_free(p);
+    img_free(im);
+}
+
+static void
+ui_op_info(Ui *ui)
+{
+    if (!ui->vol) {
+        ui_say(ui, "no scan loaded (File > Open)");
+        return;
+    }
+    const Vol *v = ui->vol;
+    char codes[4], l[8][128];
+    orient_codes(&v->ijk_to_ras, codes);
+    snprintf(l[0], sizeof l[0], "file:        %.100s", ui->path);
+    snprintf(l[1], sizeof l[1], "format:      %s", v->format);
+    snprintf(l[2], sizeof l[2], "dims:        %zu x %zu x %zu", v->dim[0], v->dim[1], v->dim[2]);
+    snprintf(l[3], sizeof l[3], "spacing:     %.5g x %.5g x %.5g mm", v->spacing[0],
+             v->spacing[1], v->spacing[2]);
+    snprintf(l[4], sizeof l[4], "datatype:    %s (value = raw * %g + %g)", vol_type_name(v->type),
+             v->slope, v->inter);
+    snprintf(l[5], sizeof l[5], "orientation: %s", codes);
+    snprintf(l[6], sizeof l[6], "display:     %.5g .. %.5g", ui->lo, ui->hi);
+    snprintf(l[7], sizeof l[7], "graphics:    %s", ui_gfx_name(ui->gfx));
+    const char *lines[8];
+    for (int i = 0; i < 8; i++) {
+        lines[i] = l[i];
+    }
+    ui_popup(ui, "scan info", lines, 8);
+}
+
+static void
+ui_op_jobs(Ui *ui)
+{
+    for (int i = 0; i < ui->n_wins; i++) {
+        if (ui->wins[i]->kind == UIW_JOBS) {
+            ui->wins[i]->stowed = false;
+            ui->focus = i;
+            ui->relayout = true;
+            return;
+        }
+    }
+    ui_win_add(ui, UIW_JOBS, "jobs");
+}
+
+static void
+ui_op_job_cancel(Ui *ui, bool all)
+{
+    if (all) {
+        int n = sched_cancel_all(ui->sched);
+        ui_say(ui, "cancelled %d job%s", n, n == 1 ? "" : "s");
+        return;
+    }
+    SchedInfo info[64];
+    int n = sched_snapshot(ui->sched, info, 64);
+    for (int i = n - 1; i >= 0; i--) {
+        if (info[i].state == JOB_RUNNING || info[i].state == JOB_QUEUED) {
+            if (sched_cancel_id(ui->sched, info[i].id)) {
+                ui_say(ui, "cancelling %s", info[i].name);
+            }
+            return;
+        }
+    }
+    ui_say(ui, "no running job to cancel");
+}
+
+void
+ui_op_run(Ui *ui, int op, UiArgs *args)
+{
+    if (op < 0 || op >= optable_n_ops) {
+        return;
+    }
+    const char *name = optable_ops[op].name;
+    UiWin *w = (ui->focus >= 0 && ui->focus < ui->n_wins) ? ui->wins[ui->focus] : NULL;
+    if (strcmp(name, "quit") == 0) {
+        ui->quit = true;
+    } else if (strcmp(name, "open") == 0) {
+        const char *f = ui_arg(args, "file", NULL);
+        if (f && ui_open(ui, f) == ERR_OK) {
+            ui_journal(ui, "anamica info %s", f);
+        }
+    } else if (strcmp(name, "save_png") == 0) {
+        ui_op_save(ui, args);
+    } else if (strcmp(name, "convert") == 0) {
+        Err e;
+        const char *out = ui_arg(args, "output", "scan.nii.gz");
+        if (!ui->vol) {
+            ui_say(ui, "convert: no scan loaded");
+        } else if (vio_write(out, ui->vol, &e)) {
+            ui_say(ui, "%s", e.msg);
+        } else {
+            ui_say(ui, "wrote %s", out);
+            ui_journal(ui, "anamica convert %s %s", ui->path, out);
+        }
+    } else if (strcmp(name, "info") == 0) {
+        ui_op_info(ui);
+    } else if (strcmp(name, "slice") == 0) {
+        OsliceAxis ax = oslice_axis_from_name(ui_arg(args, "axis", "axial"));
+        for (int i = 0; i < ui->n_wins && ax != OSLICE_COUNT; i++) {
+            if (ui->wins[i]->kind == UIW_SLICE && ui->wins[i]->axis == (int)ax) {
+                ui->wins[i]->stowed = false;
+                ui->focus = i;
+                ui->relayout = true;
+                const char *idx = ui_arg(args, "index", NULL);
+                if (idx && ui->vol) {
+                    int va = oslice_voxel_axis(ui->vol, ax);
+                    long k = atol(idx);
+                    if (k >= 0 && k < (long)ui->vol->dim[va]) {
+                        ui->cross[va] = k;
+                    }
+                }
+            }
+        }
+    } else if (strcmp(name, "slice_step") == 0) {
+        if (w) {
+            ui_cross_move(ui, w, 0, 0, (int)ui_arg_num(args, "by", 1));
+        }
+    } else if (strcmp(name, "move") == 0) {
+        const char *d = ui_arg(args, "dir", "right");
+        int s = strcmp(ui_arg(args, "big", "no"), "yes") == 0 ? 10 : 1;
+        int dx = d[0] == 'l' ? -s : d[0] == 'r' ? s : 0, dy = d[0] == 'u' ? -s : d[0] == 'd' ? s : 0;
+        if (w && w->kind == UIW_SLICE) {
+            ui_cross_move(ui, w, dx, dy, 0);
+        } else if (w && w->kind == UIW_IMAGE && w->img) {
+            w->cx = w->cx + dx < 0 ? 0 : (w->cx + dx >= w->img->w ? w->img->w - 1 : w->cx + dx);
+            w->cy = w->cy + dy < 0 ? 0 : (w->cy + dy >= w->img->h ? w->img->h - 1 : w->cy + dy);
+            w->dirty = true;
+            ui_say(ui, "cursor %d,%d: %.6g", w->cx, w->cy, img_get(w->img, w->cx, w->cy, 0));
+        }
+    } else if (strcmp(name, "pick") == 0) {
+        int x, y;
+        if (ui_cursor(ui, w, &x, &y) && ui->n_picks < 64) {
+            ui->picks[ui->n_picks][0] = x;
+            ui->picks[ui->n_picks][1] = y;
+            ui->n_picks++;
+            ui_say(ui, "point %d placed at %d,%d (Backspace removes)", ui->n_picks, x, y);
+        }
+    } else if (strcmp(name, "unpick") == 0) {
+        if (ui->n_picks > 0) {
+            ui->n_picks--;
+        }
+        ui_say(ui, "%d point%s placed", ui->n_picks, ui->n_picks == 1 ? "" : "s");
+    } else if (strcmp(name, "level") == 0) {
+        ui_op_level(ui, args);
+    } else if (strcmp(name, "filter") == 0 || strcmp(name, "calc") == 0
+               || strcmp(name, "equalize") == 0 || strcmp(name, "zoom") == 0
+               || strcmp(name, "rotate") == 0 || strcmp(name, "window") == 0
+               || strcmp(name, "roi") == 0) {
+        ui_img_job_submit(ui, op, args);
+    } else if (strcmp(name, "probe") == 0) {
+        ui_op_probe(ui, args);
+    } else if (strcmp(name, "profile") == 0) {
+        ui_op_profile(ui, args);
+    } else if (strcmp(name, "hist") == 0) {
+        ui_op_hist(ui, args);
+    } else if (strcmp(name, "jobs") == 0) {
+        ui_op_jobs(ui);
+    } else if (strcmp(name, "job_cancel") == 0 || strcmp(name, "job_cancel_all") == 0) {
+        ui_op_job_cancel(ui, strcmp(name, "job_cancel_all") == 0);
+    } else if (strcmp(name, "menu") == 0) {
+        int item = ui_menu_bar(ui, -1);
+        if (item >= 0) {
+            const MenuEntry *en = &ui->menu->entries[item];
+            UiArgs a2;
+            memset(&a2, 0, sizeof a2);
+            for (int i = 0; i < en->n_args; i++) {
+                ui_args_add(&a2, en->args[i].name, en->args[i].value);
+            }
+            if (en->form < 0 || ui_form(ui, &ui->menu->forms[en->form], &a2)) {
+                ui_op_run(ui, en->op, &a2);
+            }
+        }
+    } else if (strcmp(name, "help") == 0) {
+        ui_win_add(ui, UIW_HELP, "help");
+    } else if (strcmp(name, "win_next") == 0) {
+        for (int k = 1; k <= ui->n_wins; k++) {
+            int i = (ui->focus + k) % ui->n_wins;
+            if (!ui->wins[i]->stowed) {
+                ui->focus = i;
+                break;
+            }
+        }
+    } else if (strcmp(name, "win_close") == 0) {
+        ui_win_close(ui, ui->focus);
+    } else if (strcmp(name, "win_stow") == 0) {
+        if (w) {
+            w->stowed = true;
+            ui->relayout = true;
+            ui_say(ui, "stowed %s: Window > Tray or its number brings it back", w->title);
+            for (int k = 1; k <= ui->n_wins; k++) {
+                int i = (ui->focus + k) % ui->n_wins;
+                if (!ui->wins[i]->stowed) {
+                    ui->focus = i;
+                    break;
+                }
+            }
+        }
+    } else if (strcmp(name, "tray") == 0) {
+        for (int i = 0; i < ui->n_wins; i++) {
+            if (ui->wins[i]->stowed) {
+                ui->wins[i]->stowed = false;
+                ui->focus = i;
+                ui->relayout = true;
+                break;
+            }
+        }
+    } else if (strcmp(name, "redraw") == 0) {
+        ui->relayout = true;
+    } else {
+        /* in the table and the script, but not in the viewer yet: say so */
+        ui_say(ui, "%s: not available in the viewer yet (use 'anamica %s' on the command line)",
+               name, name);
+    }
+}
