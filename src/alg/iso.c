@@ -700,7 +700,8 @@ iso_setup(IsoCtx *c, Vol *v, const IsoOpts *o, Err *e)
     c->sx = st;
     c->sy = st * v->dim[0];
     c->sz = st * v->dim[0] * v->dim[1];
-    c->off0 = (size_t)c->box0[0] + v->dim[0] * ((size_t)c->box0[1] + v->dim[1] * (size_t)c->box0[2]);
+    c->off0 = (size_t)c->box0[0] +
+              v->dim[0] * ((size_t)c->box0[1] + v->dim[1] * (size_t)c->box0[2]);
     /* grid point g -> index box0 + step g -> patient */
     const Mat4 *m = &v->ijk_to_ras;
     Mat4 g2p;

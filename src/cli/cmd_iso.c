@@ -2,6 +2,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <time.h>
 
 #include "../alg/iso.h"
@@ -205,6 +206,13 @@ CLI_COMMAND(iso, "isosurface by topologically correct marching cubes: measures, 
         }
         if (w < 1 || h < 1 || w > 16384 || h > 16384) {
             return cli_usage("iso", "--size '%s' is not WxH (pixels, 1 to 16384)", size_s);
+        }
+    }
+    if (mesh_out) {
+        size_t ml = strlen(mesh_out);
+        if (ml < 4 || (strcasecmp(mesh_out + ml - 4, ".ply") && strcasecmp(mesh_out + ml - 4,
+                                                                           ".stl"))) {
+            return cli_usage("iso", "--mesh '%s': the name must end in .ply or .stl", mesh_out);
         }
     }
     if ((az_s || el_s || size_s) && !render) {

@@ -358,6 +358,14 @@ ui_key(Ui *ui, int ch)
         ui->relayout = true;
         break;
     default:
+        if (ch < '1' || ch > '9') {
+            char kn[KEY_NAME_MAX] = "?";
+            if (k != KEYC_NONE) {
+                key_to_name(k, kn, sizeof kn);
+            }
+            snprintf(ui->status, sizeof ui->status, "key %s (%d) does nothing here: ? lists the keys",
+                     kn, ch);
+        }
         if (ch >= '1' && ch <= '9') {
             int n = 0;
             for (int i = 0; i < ui->n_wins; i++) {

@@ -97,6 +97,7 @@ ui_menu_drop(const Menu *m, int first, int sel, int y, int x)
         }
     }
     wrefresh(win);
+    fflush(stdout); /* stdout carries sixel too: push curses' bytes out before blocking */
     return win;
 }
 
@@ -157,6 +158,8 @@ ui_menu_pull(Ui *ui, int first, int y, int x, int depth)
             int r = ui_menu_pull(ui, m->entries[chosen].first_child, y + 1 + k, x + 12, depth + 1);
             touchwin(stdscr);
             refresh();
+            fflush(stdout);
+        fflush(stdout);
             if (r >= 0 || r == -2 || r == -3 || r <= UI_MENU_JUMP) {
                 return r;
             }
@@ -186,6 +189,7 @@ ui_menu_bar(Ui *ui, int start)
         int sel = ui_menu_nth(m, first, k);
         ui_menu_draw_bar(m, sel);
         refresh();
+        fflush(stdout);
         int x = 1;
         for (int i = 0; i < k; i++) {
             x += (int)strlen(m->entries[ui_menu_nth(m, first, i)].label) + 3;
@@ -288,6 +292,7 @@ ui_form(Ui *ui, const MenuForm *f, UiArgs *args)
         mvwprintw(win, n + 4, 2, "[ Enter: OK ]  [ Esc: cancel ]   up/down: field, left/right: "
                   "change");
         wrefresh(win);
+    fflush(stdout); /* stdout carries sixel too: push curses' bytes out before blocking */
         int ch = wgetch(win);
         delwin(win);
         KeyCode kc = ui_key_from_curses(ch);
@@ -354,6 +359,7 @@ ui_popup(Ui *ui, const char *title, const char *const *lines, int n)
         }
         mvwprintw(win, h - 2, 2, "(any key)");
         wrefresh(win);
+    fflush(stdout); /* stdout carries sixel too: push curses' bytes out before blocking */
         nodelay(stdscr, FALSE);
         getch();
         nodelay(stdscr, TRUE);

@@ -25,15 +25,21 @@ def main(path, level, reps):
     except ImportError as e:
         print("iso nibabel - skipped: %s" % e)
         return
-    a = np.asarray(nib.load(path).dataobj, dtype=np.float32)
+    raw = np.asarray(nib.load(path).dataobj)
+    a = raw.astype(np.float32)
     try:
         import vtk
         from vtk.util import numpy_support
         img = vtk.vtkImageData()
         img.SetDimensions(*a.shape)
         img.SetSpacing(1.0, 1.0, 1.0)
-        flat = np.ascontiguousarray(a.transpose(2, 1, 0)).ravel()
-        arr = numpy_support.numpy_to_vtk(flat, deep=True, array_type=vtk.VTK_FLOAT)
+        # VTK on the file's own type (its fastest path; uint8 for ch2)
+        vt = {np.dtype(np.uint8): vtk.VTK_UNSIGNED_CHAR, np.dtype(np.int16): vtk.VTK_SHORT,
+              np.dtype(np.float32): vtk.VTK_FLOAT}.get(raw.dtype)
+        src = raw if vt is not None else a
+        flat = np.ascontiguousarray(src.transpose(2, 1, 0)).ravel()
+        arr = numpy_support.numpy_to_vtk(flat, deep=True,
+                                         array_type=vt if vt is not None else vtk.VTK_FLOAT)
         img.GetPointData().SetScalars(arr)
         smp = vtk.vtkSMPTools
         backend = smp.GetBackend() if hasattr(smp, "GetBackend") else "?"
@@ -46,6 +52,7 @@ def main(path, level, reps):
             fe.SetInputData(img)
             fe.SetValue(0, level)
             fe.ComputeNormalsOn()
+            fe.ComputeScalarsOff()   # anamica outputs points, normals, triangles
 
             def run():
                 fe.Modified()
@@ -58,6 +65,7 @@ def main(path, level, reps):
         mc.SetInputData(img)
         mc.SetValue(0, level)
         mc.ComputeNormalsOn()
+        mc.ComputeScalarsOff()
 
         def run_mc():
             mc.Modified()
