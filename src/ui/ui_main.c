@@ -297,6 +297,20 @@ static void
 ui_key(Ui *ui, int ch)
 {
     KeyCode k = ui_key_from_curses(ch);
+    /* ANAMICA_UI_LOG=FILE records every key, for debugging terminals */
+    static FILE *klog;
+    static bool klog_tried;
+    if (!klog_tried) {
+        klog_tried = true;
+        const char *p = getenv("ANAMICA_UI_LOG");
+        klog = p ? fopen(p, "a") : NULL;
+    }
+    if (klog) {
+        char kn[KEY_NAME_MAX] = "?";
+        key_to_name(k, kn, sizeof kn);
+        fprintf(klog, "key %d -> %s\n", ch, kn);
+        fflush(klog);
+    }
     if (k != KEYC_NONE && ui_dispatch(ui, k)) {
         return;
     }
@@ -507,6 +521,7 @@ ui_run(const UiOpts *o)
     curs_set(0);
     nodelay(stdscr, TRUE);
     set_escdelay(25);
+    typeahead(-1); /* always finish a repaint: pending input must not leave half a screen */
     ui->relayout = true;
     while (!ui->quit) {
         if (ui->relayout) {

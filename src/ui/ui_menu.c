@@ -96,6 +96,7 @@ ui_menu_drop(const Menu *m, int first, int sel, int y, int x)
             wattroff(win, A_REVERSE);
         }
     }
+    redrawwin(win); /* every cell: curses thinks the image cells below are blank */
     wrefresh(win);
     fflush(stdout); /* stdout carries sixel too: push curses' bytes out before blocking */
     return win;
@@ -291,6 +292,7 @@ ui_form(Ui *ui, const MenuForm *f, UiArgs *args)
         mvwprintw(win, n + 2, 2, "%-*.*s", w - 4, w - 4, cf && cf->help ? cf->help : "");
         mvwprintw(win, n + 4, 2, "[ Enter: OK ]  [ Esc: cancel ]   up/down: field, left/right: "
                   "change");
+        redrawwin(win);
         wrefresh(win);
     fflush(stdout); /* stdout carries sixel too: push curses' bytes out before blocking */
         int ch = wgetch(win);
@@ -358,6 +360,7 @@ ui_popup(Ui *ui, const char *title, const char *const *lines, int n)
             mvwaddnstr(win, 1 + i, 2, lines[i], w - 4);
         }
         mvwprintw(win, h - 2, 2, "(any key)");
+        redrawwin(win);
         wrefresh(win);
     fflush(stdout); /* stdout carries sixel too: push curses' bytes out before blocking */
         nodelay(stdscr, FALSE);
