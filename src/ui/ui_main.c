@@ -182,14 +182,19 @@ ui_draw_frame(Ui *ui)
         if (w->stowed || w->w < 3 || w->h < 3) {
             continue;
         }
-        WINDOW *bw = newwin(w->h, w->w, w->y, w->x);
-        if (!bw) {
-            continue;
-        }
+        /* frames go into stdscr itself, so that any repaint of stdscr (after
+         * a pull-down closes) restores them */
         if (i == ui->focus) {
-            wattron(bw, A_BOLD);
+            attron(A_BOLD);
         }
-        box(bw, 0, 0);
+        mvaddch(w->y, w->x, ACS_ULCORNER);
+        mvhline(w->y, w->x + 1, ACS_HLINE, w->w - 2);
+        mvaddch(w->y, w->x + w->w - 1, ACS_URCORNER);
+        mvvline(w->y + 1, w->x, ACS_VLINE, w->h - 2);
+        mvvline(w->y + 1, w->x + w->w - 1, ACS_VLINE, w->h - 2);
+        mvaddch(w->y + w->h - 1, w->x, ACS_LLCORNER);
+        mvhline(w->y + w->h - 1, w->x + 1, ACS_HLINE, w->w - 2);
+        mvaddch(w->y + w->h - 1, w->x + w->w - 1, ACS_LRCORNER);
         char t[96];
         if (w->kind == UIW_SLICE && ui->vol) {
             int va = oslice_voxel_axis(ui->vol, (OsliceAxis)w->axis);
@@ -197,17 +202,15 @@ ui_draw_frame(Ui *ui)
         } else {
             snprintf(t, sizeof t, " %s ", w->title);
         }
-        mvwaddnstr(bw, 0, 2, t, w->w - 4);
-        wattroff(bw, A_BOLD);
+        mvaddnstr(w->y, w->x + 2, t, w->w - 4);
+        attroff(A_BOLD);
         if (w->kind == UIW_HELP) {
             int n = (int)(sizeof ui_help_lines / sizeof ui_help_lines[0]);
             for (int k = 0; k < n && k < w->h - 2; k++) {
-                mvwaddnstr(bw, 1 + k, 1, ui_help_lines[k], w->w - 2);
+                mvaddnstr(w->y + 1 + k, w->x + 1, ui_help_lines[k], w->w - 2);
             }
         }
         /* the content area is left alone: images go there after doupdate */
-        wnoutrefresh(bw);
-        delwin(bw);
     }
     /* tray: stowed windows as numbered names */
     mvhline(rows - 2, 0, ' ', cols);
@@ -398,10 +401,6 @@ ui_key(Ui *ui, int ch)
 static void
 ui_draw_jobs(Ui *ui, const UiWin *w)
 {
-    WINDOW *bw = newwin(w->h - 2, w->w - 2, w->y + 1, w->x + 1);
-    if (!bw) {
-        return;
-    }
     SchedInfo info[64];
     int n = sched_snapshot(ui->sched, info, 64);
     n = n > 64 ? 64 : n;
@@ -409,15 +408,15 @@ ui_draw_jobs(Ui *ui, const UiWin *w)
     bar = bar < 5 ? 5 : (bar > 30 ? 30 : bar);
     for (int i = first, r = 0; i < n; i++, r++) {
         int fill = (int)(info[i].fraction * bar + 0.5);
-        mvwprintw(bw, r, 0, "%-9s [%.*s%*s] %5.1fs  %.*s", job_state_name(info[i].state), fill,
+        move(w->y + 1 + r, w->x + 1);
+        printw("%-9s [%.*s%*s] %5.1fs  %.*s", job_state_name(info[i].state), fill,
                   "##############################", bar - fill, "", info[i].elapsed_s,
                   w->w - bar - 26 > 0 ? w->w - bar - 26 : 0, info[i].name);
     }
     if (n == 0) {
-        mvwprintw(bw, 0, 0, "no jobs yet: Image > Filter, Calculate ... start them");
+        mvaddnstr(w->y + 1, w->x + 1, "no jobs yet: Image > Filter, Calculate ... start them",
+                  w->w - 2);
     }
-    wnoutrefresh(bw);
-    delwin(bw);
 }
 
 static int
@@ -538,6 +537,7 @@ ui_run(const UiOpts *o)
                 ui_draw_jobs(ui, ui->wins[i]);
             }
         }
+        wnoutrefresh(stdscr);
         doupdate();
         fflush(stdout);
         for (int i = 0; i < ui->n_wins; i++) {
