@@ -43,7 +43,7 @@ check "axial 89/180"
 keys Tab
 keys PageUp
 check "coronal 110/216"
-# the menu bar: Window > Stow in tray
+# the menu bar: Window > Stow in tray (F10, then the menu's letter)
 keys F10
 check "File"
 keys w
@@ -73,6 +73,31 @@ check "Profile along a line"
 keys l
 check "From"
 keys Escape
+# an isosurface from the Surface menu, turned with the arrows
+keys F10 s
+check "Isosurface"
+keys i
+check "Voxel step"
+keys Enter
+check "─ isosurface [0-9]* at [0-9.]*"
+sleep 0.5
+keys Left
+check "view azimuth -15"
+# two jobs, one cancelled halfway: a big resample, then a wide Gaussian of it
+keys Tab
+keys F10 i z
+check "Size WxH"
+keys BSpace BSpace BSpace BSpace BSpace BSpace BSpace 6000x6000 Enter
+check "─ [0-9]* zoom"
+sleep 0.5
+keys g
+check "Smoothing"
+keys BSpace BSpace BSpace 40 Enter
+check "started: [0-9]* filter gaussian"
+keys F9
+keys x
+check "cancelling [0-9]* filter gaussian"
+check "cancelled: [0-9]* filter gaussian"
 # help and quit
 keys F1
 check "Enter         place a point"

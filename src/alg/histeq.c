@@ -66,7 +66,9 @@ histeq_apply_c(const HisteqMap *m, size_t i0)
 
 #ifdef HISTEQ_X86
 /* Bins of 8 pixels at once; pixels outside [lo, hi] (and NaN) get the
- * spare slot HISTEQ_BINS, which is never read. */
+ * spare slot HISTEQ_BINS, which is never read.  Runs of 8 pixels in one bin
+ * (air, background) are counted in a register: incrementing the same counter
+ * over and over waits on its store each time (3x slower on a CT slice). */
 HISTEQ_AVX2 static void
 histeq_count_avx2(const HisteqMap *m)
 {
@@ -74,15 +76,29 @@ histeq_count_avx2(const HisteqMap *m)
     __m256 sc = _mm256_set1_ps(m->scale);
     __m256i last = _mm256_set1_epi32(HISTEQ_BINS - 1), spare = _mm256_set1_epi32(HISTEQ_BINS);
     uint32_t *c0 = m->cnt, *c1 = m->cnt + HISTEQ_STRIDE;
-    size_t i = 0;
+    const float *src = m->src;
+    size_t i = 0, n = m->n;
     int32_t b[8];
-    for (; i + 8 <= m->n; i += 8) {
-        __m256 v = _mm256_loadu_ps(m->src + i);
+    int run_bin = HISTEQ_BINS;
+    uint32_t run_n = 0;
+    for (; i + 8 <= n; i += 8) {
+        __m256 v = _mm256_loadu_ps(src + i);
         __m256 in = _mm256_and_ps(_mm256_cmp_ps(v, lo, _CMP_GE_OQ),
                                   _mm256_cmp_ps(v, hi, _CMP_LE_OQ));
         __m256i k = _mm256_min_epi32(_mm256_cvttps_epi32(_mm256_mul_ps(_mm256_sub_ps(v, lo), sc)),
                                      last);
         k = _mm256_blendv_epi8(spare, k, _mm256_castps_si256(in));
+        __m256i k0 = _mm256_permutevar8x32_epi32(k, _mm256_setzero_si256());
+        if (_mm256_movemask_epi8(_mm256_cmpeq_epi32(k, k0)) == -1) {
+            int bin = _mm256_cvtsi256_si32(k);
+            if (bin != run_bin) {
+                c0[run_bin] += run_n;
+                run_bin = bin;
+                run_n = 0;
+            }
+            run_n += 8;
+            continue;
+        }
         _mm256_storeu_si256((__m256i *)b, k);
         c0[b[0]]++;
         c1[b[1]]++;
@@ -93,33 +109,56 @@ histeq_count_avx2(const HisteqMap *m)
         c0[b[6]]++;
         c1[b[7]]++;
     }
+    c0[run_bin] += run_n;
     /* gcc 12 leaves out vzeroupper before a tail call: a dirty upper state
      * slows every later SSE instruction of the process (zoom by 4x) */
     _mm256_zeroupper();
     histeq_count_c(m, i);
 }
 
+/* lut[2k], lut[2k+1] as one 8-byte value (memcpy: no aliasing games) */
+static inline double
+histeq_pair(const float *lut, int k)
+{
+    double d;
+    memcpy(&d, lut + 2 * k, sizeof d);
+    return d;
+}
+
+/* The table pairs (start, rise) are read as one 8-byte load per pixel into
+ * the two halves of a register and split by shuffles: twice as fast here as
+ * two 8-lane gathers, with the same float operations (bit-identical). */
 HISTEQ_AVX2 static void
 histeq_apply_avx2(const HisteqMap *m)
 {
     __m256 lo = _mm256_set1_ps(m->lo), hi = _mm256_set1_ps(m->hi);
     __m256 sc = _mm256_set1_ps(m->scale);
     __m256i last = _mm256_set1_epi32(HISTEQ_BINS - 1);
-    size_t i = 0;
-    for (; i + 8 <= m->n; i += 8) {
-        __m256 v = _mm256_loadu_ps(m->src + i);
+    /* locals: the stores through dst could otherwise alias the struct */
+    const float *src = m->src, *lut = m->lut;
+    float *dst = m->dst;
+    size_t i = 0, n = m->n;
+    int32_t k8[8];
+    for (; i + 8 <= n; i += 8) {
+        __m256 v = _mm256_loadu_ps(src + i);
         __m256 in = _mm256_and_ps(_mm256_cmp_ps(v, lo, _CMP_GE_OQ),
                                   _mm256_cmp_ps(v, hi, _CMP_LE_OQ));
         __m256 t = _mm256_mul_ps(_mm256_sub_ps(v, lo), sc);
         __m256i k = _mm256_min_epi32(_mm256_cvttps_epi32(t), last);
         /* outside pixels read bin 0 (harmless) and keep their value below */
         k = _mm256_and_si256(k, _mm256_castps_si256(in));
-        __m256i k2 = _mm256_add_epi32(k, k);
-        __m256 a = _mm256_i32gather_ps(m->lut, k2, 4);
-        __m256 s = _mm256_i32gather_ps(m->lut + 1, k2, 4);
+        _mm256_storeu_si256((__m256i *)k8, k);
+        __m128d q0 = _mm_set_pd(histeq_pair(lut, k8[1]), histeq_pair(lut, k8[0]));
+        __m128d q1 = _mm_set_pd(histeq_pair(lut, k8[3]), histeq_pair(lut, k8[2]));
+        __m128d q2 = _mm_set_pd(histeq_pair(lut, k8[5]), histeq_pair(lut, k8[4]));
+        __m128d q3 = _mm_set_pd(histeq_pair(lut, k8[7]), histeq_pair(lut, k8[6]));
+        /* f0 = a0 s0 a1 s1 | a4 s4 a5 s5, f1 = a2 s2 a3 s3 | a6 s6 a7 s7 */
+        __m256 f0 = _mm256_castpd_ps(_mm256_insertf128_pd(_mm256_castpd128_pd256(q0), q2, 1));
+        __m256 f1 = _mm256_castpd_ps(_mm256_insertf128_pd(_mm256_castpd128_pd256(q1), q3, 1));
+        __m256 a = _mm256_shuffle_ps(f0, f1, 0x88), s = _mm256_shuffle_ps(f0, f1, 0xdd);
         __m256 r = _mm256_add_ps(a, _mm256_mul_ps(s, _mm256_sub_ps(t, _mm256_cvtepi32_ps(k))));
         r = _mm256_min_ps(_mm256_max_ps(r, lo), hi);
-        _mm256_storeu_ps(m->dst + i, _mm256_blendv_ps(v, r, in));
+        _mm256_storeu_ps(dst + i, _mm256_blendv_ps(v, r, in));
     }
     /* gcc 12 leaves out vzeroupper before a tail call: a dirty upper state
      * slows every later SSE instruction of the process (zoom by 4x) */

@@ -49,6 +49,7 @@ typedef struct RMeshInfo {
     uint32_t toff;        /* first global triangle id */
     uint32_t ntri;
     float rgb[3];
+    const float *vert_rgb; /* NULL: rgb for the whole mesh */
     bool has_nrm;
 } RMeshInfo;
 
@@ -773,8 +774,17 @@ rast_shade_px(const RCtx *c, const RMeshInfo *mi, uint32_t t, double px, double 
             spec = rast_spec(c, 2 * ndl * rast_dot(n, v) - rast_dot(c->lw, v));
         }
     }
+    double base[3] = { mi->rgb[0], mi->rgb[1], mi->rgb[2] };
+    if (mi->vert_rgb) {
+        for (int j = 0; j < 3; j++) {
+            base[j] = 0;
+            for (int k = 0; k < 3; k++) {
+                base[j] += b[k] * mi->vert_rgb[3 * (size_t)tr[k] + (size_t)j];
+            }
+        }
+    }
     for (int j = 0; j < 3; j++) {
-        double val = mi->rgb[j] * diff + 255.0 * spec;
+        double val = base[j] * diff + 255.0 * spec;
         out[j] = (float)(val > 255 ? 255 : (val < 0 ? 0 : val));
     }
 }
@@ -997,6 +1007,7 @@ rast_render_depth(Img **rgb, Img **depth, const RastScene *sc, Progress *pg, Err
         for (int j = 0; j < 3; j++) {
             mi->rgb[j] = sc->meshes[m].rgb[j];
         }
+        mi->vert_rgb = sc->meshes[m].vert_rgb;
         c->nvert_all += me->n_vert;
         ntri += me->n_tri;
         if (ntri >= RAST_NO_ID || me->n_tri >= RAST_NO_ID) {

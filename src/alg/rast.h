@@ -48,6 +48,9 @@
 typedef struct RastMesh {
     const Mesh *mesh;      /* NULL or empty: skipped */
     uint8_t rgb[3];
+    const float *vert_rgb; /* 3 per vertex, 0..255, NULL = mesh colour: a textured
+                              surface (a section); interpolated across each triangle
+                              with the same barycentrics as the normal, then lit */
 } RastMesh;
 
 typedef struct RastScene {

@@ -88,7 +88,7 @@ iso_render(const char *path, const Mesh *m, double az, double el, int w, int h, 
     err_clear(&e);
     RastScene sc;
     rast_scene_default(&sc);
-    RastMesh rm = { m, { 230, 200, 170 } };
+    RastMesh rm = { m, { 230, 200, 170 }, NULL };
     sc.meshes = &rm;
     sc.n_meshes = 1;
     sc.view.az = az;

@@ -5,8 +5,8 @@
 
 #include "alloc.h"
 
-Img *
-img_new(int w, int h, int nc, Err *e)
+static Img *
+img_alloc(int w, int h, int nc, bool zero, Err *e)
 {
     if (w < 1 || h < 1 || w > IMG_DIM_MAX || h > IMG_DIM_MAX) {
         err_set(e, ERR_RANGE, "image size %dx%d is out of range (1..%d)", w, h, IMG_DIM_MAX);
@@ -20,7 +20,9 @@ img_new(int w, int h, int nc, Err *e)
     if (!im) {
         return NULL;
     }
-    im->data = alloc_zero((size_t)w * (size_t)h * (size_t)nc, sizeof(float), "image", e);
+    size_t n = (size_t)w * (size_t)h * (size_t)nc;
+    im->data = zero ? alloc_zero(n, sizeof(float), "image", e)
+                    : alloc_array(n, sizeof(float), "image", e);
     if (!im->data) {
         alloc_free(im);
         return NULL;
@@ -29,6 +31,18 @@ img_new(int w, int h, int nc, Err *e)
     im->h = h;
     im->nc = nc;
     return im;
+}
+
+Img *
+img_new(int w, int h, int nc, Err *e)
+{
+    return img_alloc(w, h, nc, true, e);
+}
+
+Img *
+img_new_uninit(int w, int h, int nc, Err *e)
+{
+    return img_alloc(w, h, nc, false, e);
 }
 
 void
@@ -43,7 +57,7 @@ img_free(Img *im)
 Img *
 img_dup(const Img *im, Err *e)
 {
-    Img *c = img_new(im->w, im->h, im->nc, e);
+    Img *c = img_new_uninit(im->w, im->h, im->nc, e);
     if (c) {
         float *data = c->data;
         *c = *im;

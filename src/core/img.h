@@ -35,6 +35,9 @@ typedef struct Img {
 
 /* New zero-filled image; NULL + e when sizes are out of range or memory runs out. */
 Img *img_new(int w, int h, int nc, Err *e);
+/* As img_new with the samples left uninitialised, for outputs that write
+ * every sample (zero-filling a 4 MiB image costs as much as zooming it). */
+Img *img_new_uninit(int w, int h, int nc, Err *e);
 void img_free(Img *im);
 
 /* A deep copy (data and metadata). */

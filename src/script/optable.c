@@ -100,6 +100,10 @@ static const MenuOpField f_iso[] = {
     NUM("step", 1, 16, true, "1", "voxel step: 2 or more for a quick, coarse surface"),
     FIL("output", NULL, "write the mesh (.stl, .obj, .ply) instead of showing it"),
 };
+static const MenuOpField f_orbit[] = {
+    NUM("by-az", -180, 180, false, "15", "turn the view about the vertical axis (degrees)"),
+    NUM("by-el", -90, 90, false, "0", "tilt the view up (+) or down (degrees)"),
+};
 static const MenuOpField f_render[] = {
     CHO("view", "front|back|left|right|top|bottom", "front", "the side seen"),
     NUM("azimuth", -180, 180, false, "0", "rotation about the vertical axis (degrees)"),
@@ -135,6 +139,7 @@ const MenuOp optable_ops[] = {
 
     { "iso", "isosurface (marching cubes) of the volume", f_iso, N(f_iso) },
     { "render", "view of the surface or volume rendering", f_render, N(f_render) },
+    { "orbit", "turn the view of a surface or rendering by some degrees", f_orbit, N(f_orbit) },
 
     { "jobs", "show the job list", NULL, 0 },
     { "job_cancel", "cancel the selected job (in the job list: the job under the cursor)",

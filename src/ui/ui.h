@@ -20,7 +20,7 @@
 
 typedef enum { UI_GFX_NONE, UI_GFX_CELLS, UI_GFX_SIXEL, UI_GFX_COUNT } UiGfx;
 
-typedef enum { UIW_SLICE, UIW_IMAGE, UIW_PLOT, UIW_JOBS, UIW_HELP, UIW_COUNT } UiWinKind;
+typedef enum { UIW_SLICE, UIW_IMAGE, UIW_PLOT, UIW_JOBS, UIW_HELP, UIW_SURFACE, UIW_COUNT } UiWinKind;
 
 typedef struct UiWin {
     UiWinKind kind;
@@ -40,6 +40,9 @@ typedef struct UiWin {
     int plot_style;          /* PlotStyle */
     char plot_xlabel[48], plot_ylabel[48];
     char source[160];        /* how it was made, for the journal: "FILE --axis A --index N" */
+    /* UIW_SURFACE: a mesh, drawn anew at the window's size from (az, el, zoom) */
+    struct Mesh *mesh;       /* owned */
+    double az, el, zoom;
 } UiWin;
 
 enum { UI_MAX_WINS = 24 };

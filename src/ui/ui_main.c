@@ -248,6 +248,7 @@ ui_context(const Ui *ui)
     switch (w->kind) {
     case UIW_SLICE: case UIW_IMAGE: return MENU_CTX_IMAGE;
     case UIW_JOBS: return MENU_CTX_JOBLIST;
+    case UIW_SURFACE: return MENU_CTX_SURFACE;
     default: return MENU_CTX_GLOBAL;
     }
 }

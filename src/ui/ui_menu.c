@@ -186,11 +186,33 @@ ui_menu_bar(Ui *ui, int start)
         }
     }
     int result = -1;
+    /* the bar first: a letter opens its menu, arrows move, Enter or Down drops */
+    bool dropped = start >= 0;
     for (;;) {
         int sel = ui_menu_nth(m, first, k);
         ui_menu_draw_bar(m, sel);
         refresh();
         fflush(stdout);
+        if (!dropped) {
+            nodelay(stdscr, FALSE);
+            KeyCode kc = ui_key_from_curses(getch());
+            nodelay(stdscr, TRUE);
+            if (kc == KEYC_ESC) {
+                break;
+            } else if (kc == KEYC_LEFT || kc == KEYC_RIGHT) {
+                k = (k + (kc == KEYC_LEFT ? n - 1 : 1)) % n;
+            } else if (kc == KEYC_ENTER || kc == KEYC_DOWN) {
+                dropped = true;
+            } else {
+                for (int i = 0; i < n; i++) {
+                    if (m->entries[ui_menu_nth(m, first, i)].key == kc) {
+                        k = i;
+                        dropped = true;
+                    }
+                }
+            }
+            continue;
+        }
         int x = 1;
         for (int i = 0; i < k; i++) {
             x += (int)strlen(m->entries[ui_menu_nth(m, first, i)].label) + 3;

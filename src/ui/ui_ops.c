@@ -12,7 +12,10 @@
 #include "../alg/filt.h"
 #include "../alg/hist.h"
 #include "../alg/histeq.h"
+#include "../alg/iso.h"
 #include "../alg/iwin.h"
+#include "../alg/meshm.h"
+#include "../alg/rast.h"
 #include "../alg/oslice.h"
 #include "../alg/pctl.h"
 #include "../alg/probe.h"
@@ -20,6 +23,7 @@
 #include "../alg/rot.h"
 #include "../alg/zoom.h"
 #include "../core/orient.h"
+#include "../io/meshio.h"
 #include "../io/vio.h"
 #include "../out/out_png.h"
 #include "../out/plot.h"
@@ -332,6 +336,11 @@ ui_img_job_submit(Ui *ui, int op, const UiArgs *args)
     job_unref(job);
 }
 
+typedef struct UiIsoResult UiIsoResult;
+static void ui_iso_collect(Ui *ui, Job *j, UiIsoResult *r);
+static void ui_iso_result_free(void *p);
+#define UI_ISO_PREFIX "isosurface"
+
 void
 ui_jobs_collect(Ui *ui)
 {
@@ -340,7 +349,13 @@ ui_jobs_collect(Ui *ui)
     Job *j;
     while ((j = sched_completed_pop(ui->sched)) != NULL) {
         JobState st = job_state(j);
-        if (st == JOB_DONE) {
+        if (st == JOB_DONE && strncmp(job_name(j), UI_ISO_PREFIX, strlen(UI_ISO_PREFIX)) == 0) {
+            UiIsoResult *ir = job_take_result(j);
+            if (ir) {
+                ui_iso_collect(ui, j, ir);
+                ui_iso_result_free(ir);
+            }
+        } else if (st == JOB_DONE) {
             UiImgResult *r = job_take_result(j);
             if (r) {
                 UiWin *w = ui_win_add(ui, UIW_IMAGE, r->title);
@@ -365,6 +380,165 @@ ui_jobs_collect(Ui *ui)
         job_unref(j);
     }
     ui->full_redraw = true;
+}
+
+/* ---- isosurfaces ---- */
+
+typedef struct UiIsoJob {
+    Vol *vol;            /* a reference of its own: the user may open another scan */
+    IsoOpts o;
+    char out[256];       /* write the mesh here instead of showing it */
+} UiIsoJob;
+
+struct UiIsoResult {
+    Mesh mesh;
+    MeshMeasure mm;
+    bool written;
+};
+
+static void
+ui_iso_job_free(void *p)
+{
+    UiIsoJob *j = p;
+    if (j) {
+        vol_unref(j->vol);
+        free(j);
+    }
+}
+
+static void
+ui_iso_result_free(void *p)
+{
+    UiIsoResult *r = p;
+    if (r) {
+        mesh_done(&r->mesh);
+        free(r);
+    }
+}
+
+static int
+ui_iso_job_run(void **out, void *ctx, Progress *pg, Err *e)
+{
+    UiIsoJob *j = ctx;
+    UiIsoResult *r = calloc(1, sizeof *r);
+    if (!r) {
+        return err_set(e, ERR_NOMEM, "out of memory");
+    }
+    mesh_init(&r->mesh);
+    int rc = iso_extract(&r->mesh, j->vol, &j->o, pg, e);
+    if (!rc) {
+        rc = meshm_measure(&r->mm, &r->mesh, e);
+    }
+    if (!rc && j->out[0]) {
+        rc = meshio_write(j->out, &r->mesh, e);
+        r->written = rc == ERR_OK;
+    }
+    if (rc) {
+        ui_iso_result_free(r);
+        return rc;
+    }
+    *out = r;
+    return ERR_OK;
+}
+
+/* (UI_ISO_PREFIX: iso jobs' names start with it, which tells their results apart) */
+
+static void
+ui_op_iso(Ui *ui, const UiArgs *a)
+{
+    Err e;
+    if (!ui->vol) {
+        ui_say(ui, "iso: no scan loaded");
+        return;
+    }
+    UiIsoJob *j = calloc(1, sizeof *j);
+    if (!j) {
+        return;
+    }
+    iso_opts_default(&j->o);
+    double lo, hi;
+    /* no level given: between background and the bright tissue, a skin-like value */
+    if (pctl_vol(ui->vol, 30, 99, &lo, &hi, &e)) {
+        lo = ui->lo;
+        hi = ui->hi;
+    }
+    j->o.level = ui_arg_num(a, "level", lo + 0.25 * (hi - lo));
+    j->o.step = (int)ui_arg_num(a, "step", 1);
+    snprintf(j->out, sizeof j->out, "%s", ui_arg(a, "output", ""));
+    j->vol = vol_ref(ui->vol);
+    char name[96];
+    snprintf(name, sizeof name, UI_ISO_PREFIX " %d at %g%s", ++ui->n_results, j->o.level,
+             j->o.step > 1 ? " (preview)" : "");
+    Job *job = job_new(name, ui_iso_job_run, j, ui_iso_job_free, ui_iso_result_free, &e);
+    if (!job) {
+        ui_iso_job_free(j);
+        ui_say(ui, "%s", e.msg);
+        return;
+    }
+    if (sched_submit(ui->sched, job, &e)) {
+        ui_say(ui, "%s", e.msg);
+    } else {
+        ui_say(ui, "started: %s", name);
+        ui_journal(ui, "anamica iso %s --level %g --step %d%s%s --json", ui->path, j->o.level,
+                   j->o.step, j->out[0] ? " --mesh " : "", j->out);
+    }
+    job_unref(job);
+}
+
+static void
+ui_iso_collect(Ui *ui, Job *j, UiIsoResult *r)
+{
+    if (r->written) {
+        ui_say(ui, "%s: %zu triangles written", job_name(j), r->mesh.n_tri);
+        return;
+    }
+    UiWin *w = ui_win_add(ui, UIW_SURFACE, job_name(j));
+    if (!w) {
+        return;
+    }
+    w->mesh = malloc(sizeof *w->mesh);
+    if (!w->mesh) {
+        return;
+    }
+    *w->mesh = r->mesh;       /* the window takes the mesh over */
+    mesh_init(&r->mesh);
+    w->zoom = 1;
+    ui_say(ui, "%s: %zu triangles, area %.0f mm2, %ld components (%.2f s)", job_name(j),
+           w->mesh->n_tri, r->mm.area_mm2, r->mm.components, job_elapsed(j));
+}
+
+static void
+ui_op_render(Ui *ui, UiWin *w, const UiArgs *a, bool relative)
+{
+    if (!w || w->kind != UIW_SURFACE) {
+        ui_say(ui, "render: focus a surface window (Surface > Isosurface makes one)");
+        return;
+    }
+    if (relative) {
+        w->az += ui_arg_num(a, "by-az", 0);
+        w->el += ui_arg_num(a, "by-el", 0);
+        w->el = w->el > 90 ? 90 : (w->el < -90 ? -90 : w->el);
+        w->az = fmod(w->az + 540.0, 360.0) - 180.0;
+    } else {
+        static const struct {
+            const char *name;
+            double az, el;
+        } sides[] = {
+            { "front", 0, 0 }, { "back", 180, 0 }, { "left", 90, 0 }, { "right", -90, 0 },
+            { "top", 0, 90 }, { "bottom", 0, -90 },
+        };
+        const char *v = ui_arg(a, "view", "front");
+        for (size_t i = 0; i < sizeof sides / sizeof sides[0]; i++) {
+            if (strcmp(v, sides[i].name) == 0) {
+                w->az = sides[i].az;
+                w->el = sides[i].el;
+            }
+        }
+        w->az += ui_arg_num(a, "azimuth", 0);
+        w->el += ui_arg_num(a, "elevation", 0);
+    }
+    w->dirty = true;
+    ui_say(ui, "view azimuth %.0f, elevation %.0f, zoom %.2g", w->az, w->el, w->zoom);
 }
 
 /* ---- plots ---- */
@@ -574,6 +748,32 @@ ui_op_save(Ui *ui, const UiArgs *a)
     Err e;
     UiWin *w;
     Img *im = ui_focus_img(ui, &w);
+    if (!im && w && w->kind == UIW_SURFACE && w->mesh) {
+        /* a surface is saved as rendered, at 800x800 from the window's view */
+        RastScene sc;
+        RastMesh rm = { w->mesh, { 225, 205, 180 }, NULL };
+        rast_scene_default(&sc);
+        sc.meshes = &rm;
+        sc.n_meshes = 1;
+        sc.view.az = w->az;
+        sc.view.el = w->el;
+        sc.view.zoom = w->zoom;
+        sc.view.w = sc.view.h = 800;
+        if (rast_render(&im, &sc, NULL, &e)) {
+            ui_say(ui, "%s", e.msg);
+            return;
+        }
+        const char *path = ui_arg(a, "output", "view.png");
+        Pix *p = pix_from_img(im, 0, 255, &e);
+        if (p && out_png_write(path, p, "anamica view (interactive)", &e) == ERR_OK) {
+            ui_say(ui, "saved %s", path);
+        } else {
+            ui_say(ui, "%s", e.msg);
+        }
+        pix_free(p);
+        img_free(im);
+        return;
+    }
     if (!im) {
         ui_say(ui, "save: focus an image or slice window first");
         return;
@@ -738,6 +938,14 @@ ui_op_run(Ui *ui, int op, UiArgs *args)
                || strcmp(name, "rotate") == 0 || strcmp(name, "window") == 0
                || strcmp(name, "roi") == 0) {
         ui_img_job_submit(ui, op, args);
+    } else if (strcmp(name, "iso") == 0) {
+        ui_op_iso(ui, args);
+    } else if (strcmp(name, "render") == 0 || strcmp(name, "orbit") == 0) {
+        ui_op_render(ui, w, args, strcmp(name, "orbit") == 0);
+    } else if (strcmp(name, "view_zoom") == 0 && w && w->kind == UIW_SURFACE) {
+        w->zoom *= ui_arg_num(args, "factor", 2);
+        w->dirty = true;
+        ui_say(ui, "zoom %.3g", w->zoom);
     } else if (strcmp(name, "probe") == 0) {
         ui_op_probe(ui, args);
     } else if (strcmp(name, "profile") == 0) {

@@ -6,6 +6,7 @@
 #include "../alg/oslice.h"
 #include "../alg/zoom.h"
 #include "../core/draw.h"
+#include "../alg/rast.h"
 #include "../out/plot.h"
 #include "ui_int.h"
 
@@ -145,6 +146,32 @@ ui_view_draw(Ui *ui, UiWin *w)
     int cw, ch;
     Pix *r = ui_win_raster(ui, w, &cw, &ch);
     if (!r) {
+        return;
+    }
+    if (w->kind == UIW_SURFACE && w->mesh) {
+        /* rendered at exactly the window's pixels, framed by the volume's box */
+        Err e;
+        RastScene sc;
+        RastMesh rm = { w->mesh, { 225, 205, 180 }, NULL };
+        rast_scene_default(&sc);
+        sc.meshes = &rm;
+        sc.n_meshes = 1;
+        sc.view.az = w->az;
+        sc.view.el = w->el;
+        sc.view.zoom = w->zoom > 0 ? w->zoom : 1;
+        sc.view.w = r->w;
+        sc.view.h = ui->gfx == UI_GFX_CELLS ? r->h : r->h;
+        Img *im = NULL;
+        if (rast_render(&im, &sc, NULL, &e) == ERR_OK) {
+            Pix *p = pix_from_img(im, 0, 255, &e);
+            if (p && p->nc == 3 && p->w == r->w && p->h == r->h) {
+                memcpy(r->data, p->data, (size_t)r->w * (size_t)r->h * 3);
+            }
+            pix_free(p);
+        }
+        img_free(im);
+        ui_gfx_put(ui, r, w->y + 1, w->x + 1);
+        pix_free(r);
         return;
     }
     if (w->kind == UIW_PLOT) {

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "../core/alloc.h"
+#include "../core/mesh.h"
 #include "ui.h"
 
 UiWin *
@@ -39,6 +40,10 @@ ui_win_close(Ui *ui, int idx)
     img_free(ui->wins[idx]->img);
     free(ui->wins[idx]->plot_x);
     free(ui->wins[idx]->plot_y);
+    if (ui->wins[idx]->mesh) {
+        mesh_done(ui->wins[idx]->mesh);
+        free(ui->wins[idx]->mesh);
+    }
     free(ui->wins[idx]);
     memmove(ui->wins + idx, ui->wins + idx + 1, (size_t)(ui->n_wins - idx - 1) * sizeof ui->wins[0]);
     ui->n_wins--;

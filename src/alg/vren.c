@@ -1,0 +1,862 @@
+/* vren.c - ray-cast volume rendering (see vren.h and doc/vren.md). */
+#include "vren.h"
+
+#include <math.h>
+#include <pthread.h>
+#include <stdatomic.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "../core/alloc.h"
+#include "../core/mat.h"
+#include "../core/orient.h"
+
+#define VREN_THREADS_MAX 256
+
+struct VrenBricks {
+    int nb[3];
+    float *mn, *mx;        /* nb[0]*nb[1]*nb[2] each */
+};
+
+typedef struct VCut {
+    double t0, t1;
+    int axis, side;        /* the face the ray leaves by (for the wall normal) */
+    int idx;               /* which cut */
+} VCut;
+
+typedef struct VCtx {
+    const VrenOpts *o;
+    const Tf *tf;
+    Vol *v;
+    const float *vals;
+    int n[3];
+    size_t sy, sz;
+    Camera cam;
+    Mat4 to_ijk;           /* patient mm -> index */
+    double gm[3][3];       /* index gradient -> patient gradient (M^-T) */
+    double gnorm;          /* bound of |gm g| / |g|_inf-ish: see vren_bricks_gmax */
+    double step, ratio;    /* mm; step / step0 */
+    double light[3];
+    double wall_min;       /* lowest value of an opaque tissue */
+    const VrenBricks *br;
+    uint8_t *active;       /* per brick (not mip) */
+    float *bgmax;          /* per brick: gradient magnitude bound */
+    Img *img, *depth;
+    int nbands, band_rows;
+    atomic_int next;
+    atomic_bool stop;
+    Progress *pg;
+} VCtx;
+
+/* --- bricks ---------------------------------------------------------------- */
+
+int
+vren_bricks_new(VrenBricks **out, Vol *v, Err *e)
+{
+    *out = NULL;
+    const float *vals = vol_values(v, e);
+    if (!vals) {
+        return e->code ? e->code : ERR_NOMEM;
+    }
+    VrenBricks *b = alloc_zero(1, sizeof *b, "volume bricks", e);
+    if (!b) {
+        return ERR_NOMEM;
+    }
+    int n[3];
+    size_t nbt = 1;
+    for (int a = 0; a < 3; a++) {
+        n[a] = (int)v->dim[a];
+        b->nb[a] = (n[a] + VREN_BRICK - 1) / VREN_BRICK;
+        nbt *= (size_t)b->nb[a];
+    }
+    b->mn = alloc_array(nbt, sizeof *b->mn, "volume bricks", e);
+    b->mx = alloc_array(nbt, sizeof *b->mx, "volume bricks", e);
+    if (!b->mn || !b->mx) {
+        vren_bricks_free(b);
+        return ERR_NOMEM;
+    }
+    size_t sy = (size_t)n[0], sz = (size_t)n[0] * (size_t)n[1];
+    for (int bz = 0; bz < b->nb[2]; bz++) {
+        for (int by = 0; by < b->nb[1]; by++) {
+            for (int bx = 0; bx < b->nb[0]; bx++) {
+                /* cells i0 in [8b, 8b + 7] read voxels i0 - 1 .. i0 + 2 */
+                int lo[3], hi[3], bb[3] = { bx, by, bz };
+                for (int a = 0; a < 3; a++) {
+                    lo[a] = bb[a] * VREN_BRICK - 1;
+                    hi[a] = bb[a] * VREN_BRICK + VREN_BRICK + 1;
+                    lo[a] = lo[a] < 0 ? 0 : lo[a];
+                    hi[a] = hi[a] > n[a] - 1 ? n[a] - 1 : hi[a];
+                }
+                float mn = INFINITY, mx = -INFINITY;
+                for (int z = lo[2]; z <= hi[2]; z++) {
+                    for (int y = lo[1]; y <= hi[1]; y++) {
+                        const float *row = vals + (size_t)z * sz + (size_t)y * sy;
+                        for (int x = lo[0]; x <= hi[0]; x++) {
+                            float f = row[x];
+                            mn = f < mn ? f : mn;
+                            mx = f > mx ? f : mx;
+                        }
+                    }
+                }
+                size_t i = (size_t)bx + (size_t)b->nb[0] * ((size_t)by + (size_t)b->nb[1] *
+                                                          (size_t)bz);
+                b->mn[i] = mn;
+                b->mx[i] = mx;
+            }
+        }
+    }
+    *out = b;
+    return ERR_OK;
+}
+
+void
+vren_bricks_free(VrenBricks *b)
+{
+    if (b) {
+        alloc_free(b->mn);
+        alloc_free(b->mx);
+        alloc_free(b);
+    }
+}
+
+/* --- cuts -------------------------------------------------------------------- */
+
+void
+vren_cut_voxels(VrenCut *c, const Vol *v, const double lo[3], const double hi[3])
+{
+    Mat4 inv;
+    if (!mat4_invert(&inv, &v->ijk_to_ras)) {
+        mat4_identity(&inv);
+    }
+    for (int a = 0; a < 3; a++) {
+        double len = hi[a] - lo[a] + 1.0;
+        len = len > 1e-9 ? len : 1e-9;
+        for (int j = 0; j < 4; j++) {
+            c->m[a][j] = inv.m[a][j] / len;
+        }
+        c->m[a][3] -= (lo[a] - 0.5) / len;
+    }
+}
+
+int
+vren_cut_box(VrenCut *c, const double centre[3], const double axes[3][3], const double half[3],
+             Err *e)
+{
+    for (int a = 0; a < 3; a++) {
+        double l = sqrt(axes[a][0] * axes[a][0] + axes[a][1] * axes[a][1] +
+                        axes[a][2] * axes[a][2]);
+        if (!(l > 0) || !isfinite(l) || !(half[a] > 0) || !isfinite(half[a])) {
+            return err_set(e, ERR_RANGE, "cut box: axis %d has length %g and half-size %g;"
+                           " want both > 0", a + 1, l, half[a]);
+        }
+        /* u = (dot(p - centre, axis) / half + 1) / 2 */
+        double s = 1.0 / (2.0 * half[a] * l), dc = 0;
+        for (int j = 0; j < 3; j++) {
+            c->m[a][j] = axes[a][j] * s;
+            dc += axes[a][j] * s * centre[j];
+        }
+        c->m[a][3] = 0.5 - dc;
+    }
+    return ERR_OK;
+}
+
+/* Ray parameter interval inside the cut; false when the ray misses it. */
+static bool
+vren_cut_hit(const VrenCut *c, const double o[3], const double d[3], VCut *out)
+{
+    double t0 = -INFINITY, t1 = INFINITY;
+    int axis = 0, side = 0;
+    for (int a = 0; a < 3; a++) {
+        double ob = c->m[a][0] * o[0] + c->m[a][1] * o[1] + c->m[a][2] * o[2] + c->m[a][3];
+        double db = c->m[a][0] * d[0] + c->m[a][1] * d[1] + c->m[a][2] * d[2];
+        if (db == 0) {
+            if (ob < 0 || ob > 1) {
+                return false;
+            }
+            continue;
+        }
+        double ta = (0 - ob) / db, tb = (1 - ob) / db;
+        int sb = 1;
+        if (ta > tb) {
+            double s = ta;
+            ta = tb;
+            tb = s;
+            sb = 0;
+        }
+        t0 = ta > t0 ? ta : t0;
+        if (tb < t1) {
+            t1 = tb;
+            axis = a;
+            side = sb;
+        }
+    }
+    if (!(t0 < t1)) {
+        return false;
+    }
+    out->t0 = t0;
+    out->t1 = t1;
+    out->axis = axis;
+    out->side = side;
+    return true;
+}
+
+/* --- sampling ----------------------------------------------------------------- */
+
+static inline void
+vren_cell(const VCtx *c, const double p[3], int i0[3], double f[3])
+{
+    for (int a = 0; a < 3; a++) {
+        double q = p[a];
+        int n = c->n[a];
+        if (n == 1) {
+            i0[a] = 0;
+            f[a] = 0;
+            continue;
+        }
+        q = q < 0 ? 0 : (q > n - 1 ? n - 1 : q);
+        int i = (int)q;
+        i = i > n - 2 ? n - 2 : i;
+        i0[a] = i;
+        f[a] = q - i;
+    }
+}
+
+static inline double
+vren_tri(const VCtx *c, const int i0[3], const double f[3])
+{
+    size_t dx = c->n[0] > 1 ? 1 : 0, dy = c->n[1] > 1 ? c->sy : 0, dz = c->n[2] > 1 ? c->sz : 0;
+    const float *q = c->vals + (size_t)i0[0] + (size_t)i0[1] * c->sy + (size_t)i0[2] * c->sz;
+    double c00 = q[0] + f[0] * (q[dx] - q[0]);
+    double c10 = q[dy] + f[0] * (q[dy + dx] - q[dy]);
+    double c01 = q[dz] + f[0] * (q[dz + dx] - q[dz]);
+    double c11 = q[dz + dy] + f[0] * (q[dz + dy + dx] - q[dz + dy]);
+    double c0 = c00 + f[1] * (c10 - c00);
+    double c1 = c01 + f[1] * (c11 - c01);
+    return c0 + f[2] * (c1 - c0);
+}
+
+double
+vren_value_at(Vol *v, const float *vals, const double ijk[3])
+{
+    VCtx c;
+    for (int a = 0; a < 3; a++) {
+        c.n[a] = (int)v->dim[a];
+    }
+    c.sy = v->dim[0];
+    c.sz = v->dim[0] * v->dim[1];
+    c.vals = vals;
+    int i0[3];
+    double f[3];
+    vren_cell(&c, ijk, i0, f);
+    return vren_tri(&c, i0, f);
+}
+
+/* Central difference at voxel (x, y, z), neighbours clamped. */
+static inline void
+vren_grad_voxel(const VCtx *c, int x, int y, int z, double g[3])
+{
+    int xm = x > 0 ? x - 1 : 0, xp = x < c->n[0] - 1 ? x + 1 : x;
+    int ym = y > 0 ? y - 1 : 0, yp = y < c->n[1] - 1 ? y + 1 : y;
+    int zm = z > 0 ? z - 1 : 0, zp = z < c->n[2] - 1 ? z + 1 : z;
+    size_t r = (size_t)y * c->sy + (size_t)z * c->sz;
+    const float *q = c->vals;
+    g[0] = 0.5 * (q[r + (size_t)xp] - q[r + (size_t)xm]);
+    size_t rx = (size_t)x + (size_t)z * c->sz;
+    g[1] = 0.5 * (q[rx + (size_t)yp * c->sy] - q[rx + (size_t)ym * c->sy]);
+    size_t rz = (size_t)x + (size_t)y * c->sy;
+    g[2] = 0.5 * (q[rz + (size_t)zp * c->sz] - q[rz + (size_t)zm * c->sz]);
+}
+
+/* Gradient in patient units (per mm), trilinear in the voxel gradients. */
+static void
+vren_grad(const VCtx *c, const int i0[3], const double f[3], double gw[3])
+{
+    double g[3] = { 0, 0, 0 };
+    for (int k = 0; k < 8; k++) {
+        int dx = k & 1, dy = (k >> 1) & 1, dz = (k >> 2) & 1;
+        int x = i0[0] + (c->n[0] > 1 ? dx : 0);
+        int y = i0[1] + (c->n[1] > 1 ? dy : 0);
+        int z = i0[2] + (c->n[2] > 1 ? dz : 0);
+        double w = (dx ? f[0] : 1 - f[0]) * (dy ? f[1] : 1 - f[1]) * (dz ? f[2] : 1 - f[2]);
+        if (w == 0) {
+            continue;
+        }
+        double gv[3];
+        vren_grad_voxel(c, x, y, z, gv);
+        g[0] += w * gv[0];
+        g[1] += w * gv[1];
+        g[2] += w * gv[2];
+    }
+    for (int a = 0; a < 3; a++) {
+        gw[a] = c->gm[a][0] * g[0] + c->gm[a][1] * g[1] + c->gm[a][2] * g[2];
+    }
+}
+
+/* --- one ray ------------------------------------------------------------------ */
+
+static inline int
+vren_brick_of(const VCtx *c, const int i0[3], int b[3])
+{
+    for (int a = 0; a < 3; a++) {
+        b[a] = i0[a] / VREN_BRICK;
+    }
+    return b[0] + c->br->nb[0] * (b[1] + c->br->nb[1] * b[2]);
+}
+
+/* Ray parameter at which the ray (index space oi + t di) leaves brick b. */
+static double
+vren_brick_exit(const VCtx *c, const int b[3], const double oi[3], const double di[3])
+{
+    double t = INFINITY;
+    for (int a = 0; a < 3; a++) {
+        if (di[a] > 0) {
+            double hi = (b[a] + 1) * VREN_BRICK;
+            if (b[a] == c->br->nb[a] - 1 || hi >= c->n[a] - 1) {
+                hi = c->n[a] - 0.5;
+            }
+            double ta = (hi - oi[a]) / di[a];
+            t = ta < t ? ta : t;
+        } else if (di[a] < 0) {
+            double lo = b[a] * VREN_BRICK;
+            if (b[a] == 0) {
+                lo = -0.5;
+            }
+            double ta = (lo - oi[a]) / di[a];
+            t = ta < t ? ta : t;
+        }
+    }
+    return t;
+}
+
+static void
+vren_shade(const VCtx *c, const double gw[3], const double d[3], const float rgb[3],
+           double out[3])
+{
+    const VrenOpts *o = c->o;
+    if (!o->shading) {
+        out[0] = rgb[0];
+        out[1] = rgb[1];
+        out[2] = rgb[2];
+        return;
+    }
+    double v[3] = { -d[0], -d[1], -d[2] };
+    double gl = sqrt(gw[0] * gw[0] + gw[1] * gw[1] + gw[2] * gw[2]);
+    double n[3];
+    if (gl > 0 && isfinite(gl)) {
+        n[0] = -gw[0] / gl;
+        n[1] = -gw[1] / gl;
+        n[2] = -gw[2] / gl;
+        if (n[0] * v[0] + n[1] * v[1] + n[2] * v[2] < 0) {
+            n[0] = -n[0];
+            n[1] = -n[1];
+            n[2] = -n[2];
+        }
+    } else {
+        /* flat region: no normal; lit as if facing the viewer (decided) */
+        n[0] = v[0];
+        n[1] = v[1];
+        n[2] = v[2];
+    }
+    double dif, spec;
+    shade_terms(&o->shade, n, c->light, v, &dif, &spec);
+    for (int k = 0; k < 3; k++) {
+        out[k] = rgb[k] * dif + 255.0 * spec;
+    }
+}
+
+/* Casts the ray through (px, py): rgb[3] (or value) and depth. */
+static void
+vren_ray(const VCtx *c, double px, double py, float *pix, float *dep)
+{
+    const VrenOpts *o = c->o;
+    const Tf *tf = c->tf;
+    double ow[3], d[3], oi[3], di[3];
+    camera_ray(&c->cam, px, py, ow, d);
+    mat4_apply(oi, &c->to_ijk, ow);
+    mat4_apply_dir(di, &c->to_ijk, d);
+    bool mip = tf->mode == TF_MIP;
+    double dfwd = d[0] * c->cam.fwd[0] + d[1] * c->cam.fwd[1] + d[2] * c->cam.fwd[2];
+    /* clip to the footprint */
+    double t0 = -INFINITY, t1 = INFINITY;
+    for (int a = 0; a < 3; a++) {
+        double lo = -0.5, hi = c->n[a] - 0.5;
+        if (di[a] == 0) {
+            if (oi[a] < lo || oi[a] > hi) {
+                t1 = -INFINITY;
+            }
+            continue;
+        }
+        double ta = (lo - oi[a]) / di[a], tb = (hi - oi[a]) / di[a];
+        if (ta > tb) {
+            double s = ta;
+            ta = tb;
+            tb = s;
+        }
+        t0 = ta > t0 ? ta : t0;
+        t1 = tb < t1 ? tb : t1;
+    }
+    if (!c->cam.perspective || t0 < 0) {
+        t0 = t0 < 0 && c->cam.perspective ? 0 : t0;
+    }
+    double acc[3] = { 0, 0, 0 }, A = 0, best = -INFINITY, tbest = NAN, tdepth = NAN;
+    bool any = false;
+    if (t0 <= t1) {
+        VCut cuts[VREN_CUTS_MAX];
+        int nc = 0;
+        for (int k = 0; k < o->n_cuts; k++) {
+            if (vren_cut_hit(&o->cuts[k], ow, d, &cuts[nc]) && cuts[nc].t1 >= t0 &&
+                cuts[nc].t0 <= t1) {
+                cuts[nc].idx = k;
+                nc++;
+            }
+        }
+        double step = c->step;
+        double kk = ceil(t0 / step);
+        double kend = floor(t1 / step);
+        bool was_cut = false;
+        int wall = -1;
+        double ert = o->ert;
+        while (kk <= kend) {
+            double t = kk * step;
+            /* inside a cut? */
+            int in = -1;
+            for (int k = 0; k < nc; k++) {
+                if (t >= cuts[k].t0 && t <= cuts[k].t1) {
+                    in = k;
+                    break;
+                }
+            }
+            if (in >= 0) {
+                was_cut = true;
+                wall = in;
+                double tn = ceil(cuts[in].t1 / step);
+                kk = tn > kk + 1 ? tn : kk + 1;
+                continue;
+            }
+            double p[3] = { oi[0] + t * di[0], oi[1] + t * di[1], oi[2] + t * di[2] };
+            int i0[3], b[3];
+            double fr[3];
+            vren_cell(c, p, i0, fr);
+            if (was_cut && !mip) {
+                was_cut = false;
+                double f = vren_tri(c, i0, fr);
+                any = true;
+                if (f >= c->wall_min) {
+                    /* an opaque wall: the grey of the value, lit by the face normal */
+                    const VCut *cw = &cuts[wall];
+                    int ci = cw->idx;
+                    double nw[3];
+                    for (int j = 0; j < 3; j++) {
+                        /* the gradient of the box coordinate is the face normal;
+                         * -normal is what vren_shade expects as a gradient */
+                        nw[j] = o->cuts[ci].m[cw->axis][j] * (cw->side ? -1.0 : 1.0);
+                    }
+                    double g = (f - tf->lo) / (tf->hi - tf->lo);
+                    g = g < 0 ? 0 : (g > 1 ? 1 : g);
+                    float grey[3] = { (float)(255 * g), (float)(255 * g), (float)(255 * g) };
+                    double col[3];
+                    vren_shade(c, nw, d, grey, col);
+                    for (int j = 0; j < 3; j++) {
+                        acc[j] += (1 - A) * col[j];
+                    }
+                    if (isnan(tdepth)) {
+                        tdepth = t;
+                    }
+                    A = 1;
+                    break;
+                }
+            }
+            was_cut = false;
+            int bi = vren_brick_of(c, i0, b);
+            bool skip;
+            if (mip) {
+                skip = !o->no_skip && c->br->mx[bi] <= best;
+            } else {
+                skip = !o->no_skip && !c->active[bi];
+            }
+            if (skip) {
+                any = true;
+                double te = vren_brick_exit(c, b, oi, di);
+                double tn = ceil(te / step);
+                /* never past a cut's start: the cut decides what follows it */
+                for (int k = 0; k < nc; k++) {
+                    if (cuts[k].t0 > t && cuts[k].t0 < te) {
+                        double tc = ceil(cuts[k].t0 / step);
+                        tn = tc < tn ? tc : tn;
+                    }
+                }
+                kk = tn > kk + 1 ? tn : kk + 1;
+                continue;
+            }
+            double f = vren_tri(c, i0, fr);
+            any = true;
+            if (mip) {
+                if (f > best) {
+                    best = f;
+                    tbest = t;
+                }
+                kk += 1;
+                continue;
+            }
+            if (!tf_may_show(tf, f, f, c->bgmax[bi])) {
+                kk += 1;
+                continue;
+            }
+            double gw[3];
+            vren_grad(c, i0, fr, gw);
+            double gl = sqrt(gw[0] * gw[0] + gw[1] * gw[1] + gw[2] * gw[2]);
+            float rgb[3];
+            double a = tf_classify(tf, f, gl, rgb);
+            if (a > 0) {
+                if (c->ratio != 1.0) {
+                    a = a >= 1 ? 1 : 1.0 - exp(log1p(-a) * c->ratio);
+                }
+                double col[3];
+                vren_shade(c, gw, d, rgb, col);
+                double w = (1 - A) * a;
+                acc[0] += w * col[0];
+                acc[1] += w * col[1];
+                acc[2] += w * col[2];
+                A += w;
+                if (A >= 0.5 && isnan(tdepth)) {
+                    tdepth = t;
+                }
+                if (A >= ert) {
+                    break;
+                }
+            }
+            kk += 1;
+        }
+    }
+    if (mip) {
+        pix[0] = (any && best > -INFINITY) ? (float)best : NAN;
+        if (dep) {
+            *dep = isnan(tbest) ? NAN : (float)(tbest * dfwd);
+        }
+        return;
+    }
+    for (int k = 0; k < 3; k++) {
+        double v = acc[k] + (1 - A) * o->bg[k];
+        pix[k] = (float)(v > 255 ? 255 : (v < 0 ? 0 : v));
+    }
+    if (dep) {
+        *dep = isnan(tdepth) ? NAN : (float)(tdepth * dfwd);
+    }
+}
+
+/* --- threads ------------------------------------------------------------------ */
+
+static void
+vren_band(VCtx *c, int band)
+{
+    int k = c->o->preview;
+    int w = c->img->w, h = c->img->h;
+    int y0 = band * c->band_rows, y1 = y0 + c->band_rows;
+    y1 = y1 > h ? h : y1;
+    int nc = c->img->nc;
+    for (int y = y0; y < y1; y += k) {
+        for (int x = 0; x < w; x += k) {
+            float pix[3], dep;
+            int bw = x + k > w ? w - x : k, bh = y + k > y1 ? y1 - y : k;
+            vren_ray(c, x + 0.5 * bw, y + 0.5 * bh, pix, &dep);
+            for (int yy = y; yy < y + bh; yy++) {
+                for (int xx = x; xx < x + bw; xx++) {
+                    memcpy(img_px(c->img, xx, yy), pix, (size_t)nc * sizeof *pix);
+                    if (c->depth) {
+                        *img_px(c->depth, xx, yy) = dep;
+                    }
+                }
+            }
+        }
+    }
+}
+
+static void *
+vren_worker(void *p)
+{
+    VCtx *c = p;
+    for (;;) {
+        if (atomic_load(&c->stop)) {
+            break;
+        }
+        int b = atomic_fetch_add(&c->next, 1);
+        if (b >= c->nbands) {
+            break;
+        }
+        vren_band(c, b);
+        if (progress_step(c->pg, 1)) {
+            atomic_store(&c->stop, true);
+        }
+    }
+    return NULL;
+}
+
+static int
+vren_threads(int want)
+{
+    if (want > 0) {
+        return want > VREN_THREADS_MAX ? VREN_THREADS_MAX : want;
+    }
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    return n < 1 ? 1 : (n > VREN_THREADS_MAX ? VREN_THREADS_MAX : (int)n);
+}
+
+/* --- setup -------------------------------------------------------------------- */
+
+void
+vren_opts_default(VrenOpts *o)
+{
+    memset(o, 0, sizeof *o);
+    view_default(&o->view);
+    shade_default(&o->shade);
+    static const float skin[3] = { 225, 180, 150 };
+    tf_surface(&o->tf, 0, 1.5, 1.0, skin);
+    o->shading = true;
+    o->ert = 0.99;
+    o->preview = 1;
+}
+
+static void
+vren_footprint(const Vol *v, double bmin[3], double bmax[3])
+{
+    for (int a = 0; a < 3; a++) {
+        bmin[a] = INFINITY;
+        bmax[a] = -INFINITY;
+    }
+    for (int k = 0; k < 8; k++) {
+        double ijk[3], p[3];
+        for (int a = 0; a < 3; a++) {
+            ijk[a] = ((k >> a) & 1) ? (double)v->dim[a] - 0.5 : -0.5;
+        }
+        mat4_apply(p, &v->ijk_to_ras, ijk);
+        for (int a = 0; a < 3; a++) {
+            bmin[a] = p[a] < bmin[a] ? p[a] : bmin[a];
+            bmax[a] = p[a] > bmax[a] ? p[a] : bmax[a];
+        }
+    }
+}
+
+int
+vren_camera(Camera *c, const Vol *v, const View *view, Err *e)
+{
+    double bmin[3], bmax[3];
+    vren_footprint(v, bmin, bmax);
+    return view_camera(c, view, bmin, bmax, e);
+}
+
+static void
+vren_img_meta(Img *im, const Camera *cam)
+{
+    double l[3] = { -cam->right[0], -cam->right[1], -cam->right[2] };
+    double d[3] = { -cam->up[0], -cam->up[1], -cam->up[2] };
+    memset(im->edge, 0, sizeof im->edge);
+    im->edge[IMG_EDGE_LEFT][0] = orient_letter(l);
+    im->edge[IMG_EDGE_RIGHT][0] = orient_letter(cam->right);
+    im->edge[IMG_EDGE_TOP][0] = orient_letter(cam->up);
+    im->edge[IMG_EDGE_BOTTOM][0] = orient_letter(d);
+    if (!cam->perspective) {
+        double s = 1.0 / cam->scale;
+        im->spacing[0] = im->spacing[1] = s;
+        im->has_pos = true;
+        for (int j = 0; j < 3; j++) {
+            im->ux[j] = cam->right[j] * s;
+            im->uy[j] = -cam->up[j] * s;
+            im->org[j] = cam->center[j] + (0.5 - cam->cx) * im->ux[j] +
+                         (0.5 - cam->cy) * im->uy[j];
+        }
+    }
+}
+
+static double
+vren_min_spacing(const Vol *v)
+{
+    double s = INFINITY;
+    for (int a = 0; a < 3; a++) {
+        double c = mat4_col_norm(&v->ijk_to_ras, a);
+        s = c > 0 && c < s ? c : s;
+    }
+    return isfinite(s) ? s : 1.0;
+}
+
+int
+vren_render(Img **img, Img **depth, Vol *v, const VrenOpts *o, Progress *pg, Err *e)
+{
+    if (img) {
+        *img = NULL;
+    }
+    if (depth) {
+        *depth = NULL;
+    }
+    int rc;
+    VCtx c;
+    memset(&c, 0, sizeof c);
+    c.o = o;
+    c.tf = &o->tf;
+    c.v = v;
+    c.pg = pg;
+    if ((rc = tf_check(&o->tf, e))) {
+        return rc;
+    }
+    if (o->preview < 1 || o->preview > 64) {
+        return err_set(e, ERR_RANGE, "preview level %d: want 1..64", o->preview);
+    }
+    if (o->n_cuts < 0 || o->n_cuts > VREN_CUTS_MAX || (o->n_cuts > 0 && !o->cuts)) {
+        return err_set(e, ERR_RANGE, "%d cut-away blocks: at most %d", o->n_cuts,
+                       VREN_CUTS_MAX);
+    }
+    if ((rc = vren_camera(&c.cam, v, &o->view, e))) {
+        return rc;
+    }
+    if (!mat4_invert(&c.to_ijk, &v->ijk_to_ras)) {
+        return err_set(e, ERR_RANGE, "volume: the voxel-to-patient matrix is singular");
+    }
+    double hmin = vren_min_spacing(v);
+    c.step = o->step > 0 ? o->step : hmin;
+    double step0 = o->step0 > 0 ? o->step0 : hmin;
+    if (!isfinite(c.step) || !(o->step >= 0) || !isfinite(step0)) {
+        return err_set(e, ERR_RANGE, "step %g mm: want a finite step > 0", o->step);
+    }
+    double diag = 2.0 * c.cam.radius;
+    if (diag / c.step > VREN_SAMPLES_MAX) {
+        return err_set(e, ERR_RANGE, "step %g mm: more than %d samples across the volume",
+                       c.step, VREN_SAMPLES_MAX);
+    }
+    c.ratio = c.step / step0;
+    for (int a = 0; a < 3; a++) {
+        c.n[a] = (int)v->dim[a];
+        for (int j = 0; j < 3; j++) {
+            c.gm[a][j] = c.to_ijk.m[j][a];   /* M^-T */
+        }
+    }
+    c.sy = v->dim[0];
+    c.sz = v->dim[0] * v->dim[1];
+    c.vals = vol_values(v, e);
+    if (!c.vals) {
+        return e->code ? e->code : ERR_NOMEM;
+    }
+    /* |M^-T g| <= ||M^-1||_F |g|; |g| <= sqrt(3) range / 2 for central differences */
+    double fro = 0;
+    for (int a = 0; a < 3; a++) {
+        for (int j = 0; j < 3; j++) {
+            fro += c.gm[a][j] * c.gm[a][j];
+        }
+    }
+    /* columns orthogonal (the usual case): the spectral norm is 1 / the smallest spacing */
+    bool orth = true;
+    for (int a = 0; a < 3 && orth; a++) {
+        for (int b2 = a + 1; b2 < 3; b2++) {
+            double dp = 0, na = 0, nb = 0;
+            for (int j = 0; j < 3; j++) {
+                dp += v->ijk_to_ras.m[j][a] * v->ijk_to_ras.m[j][b2];
+                na += v->ijk_to_ras.m[j][a] * v->ijk_to_ras.m[j][a];
+                nb += v->ijk_to_ras.m[j][b2] * v->ijk_to_ras.m[j][b2];
+            }
+            if (fabs(dp) > 1e-9 * sqrt(na * nb)) {
+                orth = false;
+                break;
+            }
+        }
+    }
+    c.gnorm = (orth ? 1.0 / hmin : sqrt(fro)) * sqrt(3.0) * 0.5 * (1 + 1e-6);
+    camera_dir_to_world(&c.cam, o->shade.light_dir, c.light);
+    double ll = sqrt(c.light[0] * c.light[0] + c.light[1] * c.light[1] +
+                     c.light[2] * c.light[2]);
+    for (int j = 0; j < 3; j++) {
+        c.light[j] = ll > 0 ? c.light[j] / ll : 0;
+    }
+    c.wall_min = INFINITY;
+    for (int i = 0; i < o->tf.n; i++) {
+        if (o->tf.t[i].opacity > 0 && o->tf.t[i].value < c.wall_min) {
+            c.wall_min = o->tf.t[i].value;
+        }
+    }
+    if (o->tf.mode == TF_TRANSPARENT) {
+        /* the opacity rises from the tissue below the first opaque one */
+        for (int i = 1; i < o->tf.n; i++) {
+            if (o->tf.t[i].opacity > 0) {
+                c.wall_min = o->tf.t[i - 1].value;
+                break;
+            }
+        }
+    }
+    VrenBricks *own = NULL;
+    c.br = o->bricks;
+    if (!c.br) {
+        if ((rc = vren_bricks_new(&own, v, e))) {
+            return rc;
+        }
+        c.br = own;
+    }
+    size_t nbt = (size_t)c.br->nb[0] * (size_t)c.br->nb[1] * (size_t)c.br->nb[2];
+    c.active = alloc_array(nbt, 1, "volume bricks", e);
+    c.bgmax = alloc_array(nbt, sizeof *c.bgmax, "volume bricks", e);
+    int nc = o->tf.mode == TF_MIP ? 1 : 3;
+    Img *im = NULL, *dp = NULL;
+    if (c.active && c.bgmax) {
+        im = img_new(o->view.w, o->view.h, nc, e);
+        if (im) {
+            dp = img_new(o->view.w, o->view.h, 1, e);
+        }
+    }
+    if (!dp) {
+        rc = e->code ? e->code : ERR_NOMEM;
+        goto fail;
+    }
+    for (size_t i = 0; i < nbt; i++) {
+        double range = (double)c.br->mx[i] - (double)c.br->mn[i];
+        c.bgmax[i] = (float)(c.gnorm * range * (1 + 1e-5));
+        c.active[i] = tf_may_show(&o->tf, c.br->mn[i], c.br->mx[i], c.bgmax[i]);
+    }
+    c.img = im;
+    c.depth = dp;
+    c.band_rows = o->preview * ((16 + o->preview - 1) / o->preview);
+    c.nbands = (o->view.h + c.band_rows - 1) / c.band_rows;
+    if (pg) {
+        /* not progress_init: that would clear a cancel already asked for */
+        atomic_store(&pg->done, 0);
+        atomic_store(&pg->total, (unsigned long)c.nbands);
+    }
+    if (progress_cancelled(pg)) {
+        atomic_store(&c.stop, true);
+    }
+    int nt = vren_threads(o->threads);
+    nt = nt > c.nbands ? c.nbands : nt;
+    pthread_t th[VREN_THREADS_MAX];
+    bool started[VREN_THREADS_MAX];
+    for (int k = 1; k < nt; k++) {
+        started[k] = pthread_create(&th[k], NULL, vren_worker, &c) == 0;
+    }
+    vren_worker(&c);
+    for (int k = 1; k < nt; k++) {
+        if (started[k]) {
+            pthread_join(th[k], NULL);
+        }
+    }
+    if (atomic_load(&c.stop) || progress_cancelled(pg)) {
+        rc = err_set(e, ERR_CANCELLED, "volume rendering cancelled");
+        goto fail;
+    }
+    vren_img_meta(im, &c.cam);
+    vren_img_meta(dp, &c.cam);
+    alloc_free(c.active);
+    alloc_free(c.bgmax);
+    vren_bricks_free(own);
+    if (img) {
+        *img = im;
+    } else {
+        img_free(im);
+    }
+    if (depth) {
+        *depth = dp;
+    } else {
+        img_free(dp);
+    }
+    return ERR_OK;
+fail:
+    img_free(im);
+    img_free(dp);
+    alloc_free(c.active);
+    alloc_free(c.bgmax);
+    vren_bricks_free(own);
+    return rc;
+}
