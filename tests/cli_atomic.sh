@@ -3,7 +3,8 @@
 # points while writing a large .nii.gz / .mha over an existing file.  After
 # each kill the target must be the complete old file or the complete new
 # one (never partial), and the only other files left may be the writer's
-# temporaries NAME.tmpXXXXXX.  Last line: "N passed, N failed".
+# temporaries NAME.tmpXXXXXX.  Also: ANAMICA_MEM_LIMIT refuses a volume
+# before allocating.  Last line: "N passed, N failed".
 B=${1:-build}
 A="$B/anamica"
 T=$(mktemp -d "${TMPDIR:-/tmp}/anamica-atomic.XXXXXX")
@@ -65,6 +66,15 @@ for ext in nii.gz mha; do
         bad "$ext: a killed first write left a partial target"
     fi
 done
+
+# Resource limit from the environment: ANAMICA_MEM_LIMIT=1M refuses the 45 MB
+# volume before allocating, with the size it would need, and writes nothing.
+ANAMICA_MEM_LIMIT=1M "$A" convert "$T/big.nii" "$T/limited.mha" >"$T/out" 2>"$T/err"
+rc=$?
+if [ "$rc" -eq 1 ]; then ok; else bad "ANAMICA_MEM_LIMIT=1M convert -> exit $rc, want 1"; fi
+if grep -q "big.nii: 224x224x224 float32 would need 42.9 MiB, more than the 1.0 MiB" "$T/err"
+then ok; else bad "ANAMICA_MEM_LIMIT message: $(head -c 300 "$T/err")"; fi
+if [ ! -e "$T/limited.mha" ]; then ok; else bad "a refused convert wrote its output"; fi
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

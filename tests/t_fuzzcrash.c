@@ -5,6 +5,7 @@
  * limit refused before allocating, compressed streams bounded by the size
  * the header promises.  Limits of the calc and menu parsers (depth, length)
  * are tested in t_calc.c and t_menu.c. */
+#include <dirent.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -223,6 +224,150 @@ zlib_bounded_by_header(void)
     free(z);
 }
 
+/* ---- the seed corpora, cut and mutated (a small fuzzer inside make check,
+ * so regressions show without clang; ASan catches more in make sanitize) */
+
+typedef int (*FuzzcrashRead)(Vol **out, const char *path, Err *e);
+
+static int
+fuzzcrash_nii(Vol **out, const char *path, Err *e)
+{
+    return nii_read(out, path, 0, e);
+}
+
+static int
+fuzzcrash_mha(Vol **out, const char *path, Err *e)
+{
+    return mha_read(out, path, -1, e);
+}
+
+static int
+fuzzcrash_npy(Vol **out, const char *path, Err *e)
+{
+    return npy_read(out, path, NULL, e);
+}
+
+typedef struct FuzzcrashTally {
+    int reads, ok, bad;
+    char first[400];   /* the first bad outcome */
+} FuzzcrashTally;
+
+/* One read of n bytes of b as a file named NAME+suffix: either a volume, or
+ * no volume and a message naming the file. */
+static void
+fuzzcrash_one(FuzzcrashTally *t, FuzzcrashRead rd, const char *suffix, const uint8_t *b,
+              size_t n, const char *what)
+{
+    char name[64];
+    snprintf(name, sizeof name, "fuzzcrash_mut%s", suffix);
+    const char *p = t_write_file(t_tmp(name), b, n);
+    Err e;
+    err_clear(&e);
+    Vol *v = NULL;
+    int rc = rd(&v, p, &e);
+    t->reads++;
+    bool good;
+    if (rc == ERR_OK) {
+        good = v != NULL && vol_count(v) >= 1;
+        t->ok += good;
+    } else {
+        good = v == NULL && strstr(e.msg, name) != NULL;
+    }
+    if (!good && t->bad++ == 0) {
+        snprintf(t->first, sizeof t->first, "%s: rc %d, volume %s, message \"%.200s\"", what, rc,
+                 v ? "set" : "NULL", e.msg);
+    }
+    vol_unref(v);
+}
+
+/* Every seed of tests/fuzz/corpus/DIR reads; every prefix and every
+ * one-byte change (sampled positions, three values) is read or refused
+ * cleanly. */
+static void
+fuzzcrash_corpus(const char *dir, const char *suffix, FuzzcrashRead rd)
+{
+    char path[512];
+    snprintf(path, sizeof path, "tests/fuzz/corpus/%s", dir);
+    DIR *dp = opendir(path);
+    if (!dp) {
+        t_skip("tests/fuzz/corpus is missing");
+        return;
+    }
+    FuzzcrashTally t = { 0 };
+    int seeds = 0;
+    static uint8_t buf[1 << 15], mut[1 << 15];
+    for (struct dirent *de; (de = readdir(dp)) != NULL;) {
+        if (de->d_name[0] == '.') {
+            continue;
+        }
+        char f[1024];
+        snprintf(f, sizeof f, "%s/%s", path, de->d_name);
+        FILE *fp = fopen(f, "rb");
+        if (!fp) {
+            continue;
+        }
+        size_t n = fread(buf, 1, sizeof buf, fp);
+        fclose(fp);
+        const char *sfx = suffix;
+        if (strcmp(dir, "npy") == 0 && n >= 2 && buf[0] == 'P' && buf[1] == 'K') {
+            sfx = ".npz";
+        }
+        seeds++;
+        int ok0 = t.ok;
+        fuzzcrash_one(&t, rd, sfx, buf, n, f);
+        T_EQ(t.ok - ok0, 1);   /* the seed itself is a valid file */
+        size_t step = n / 150 + 1;
+        for (size_t cut = 0; cut < n; cut += step) {
+            fuzzcrash_one(&t, rd, sfx, buf, cut, "a prefix");
+        }
+        static const uint8_t val[3] = { 0x00, 0xff, 0x80 };
+        for (size_t i = 0; i < n; i += step) {
+            for (int k = 0; k < 3; k++) {
+                memcpy(mut, buf, n);
+                mut[i] = k == 2 ? (uint8_t)(buf[i] ^ 0x80) : val[k];
+                char what[1100];
+                snprintf(what, sizeof what, "%s with byte %zu = %u", f, i, mut[i]);
+                fuzzcrash_one(&t, rd, sfx, mut, n, what);
+            }
+        }
+    }
+    closedir(dp);
+    T_CHECK(seeds >= 2);
+    T_CHECK(t.reads > 100 * seeds);
+    T_STREQ(t.first, "");
+    T_EQ(t.bad, 0);
+}
+
+static void
+corpus_nii_cut_and_mutated(void)
+{
+    fuzzcrash_corpus("nii", ".nii", fuzzcrash_nii);
+}
+
+static void
+corpus_mha_cut_and_mutated(void)
+{
+    fuzzcrash_corpus("mha", ".mha", fuzzcrash_mha);
+}
+
+static void
+corpus_dcm_cut_and_mutated(void)
+{
+    fuzzcrash_corpus("dcm", ".dcm", dcm_read_file);
+}
+
+static void
+corpus_png_cut_and_mutated(void)
+{
+    fuzzcrash_corpus("png", ".png", img2d_read);
+}
+
+static void
+corpus_npy_cut_and_mutated(void)
+{
+    fuzzcrash_corpus("npy", ".npy", fuzzcrash_npy);
+}
+
 void t_fuzzcrash(void);
 
 void
@@ -231,4 +376,9 @@ t_fuzzcrash(void)
     T_RUN(over_limit_refused_before_allocating);
     T_RUN(gzip_bounded_by_header);
     T_RUN(zlib_bounded_by_header);
+    T_RUN(corpus_nii_cut_and_mutated);
+    T_RUN(corpus_mha_cut_and_mutated);
+    T_RUN(corpus_dcm_cut_and_mutated);
+    T_RUN(corpus_png_cut_and_mutated);
+    T_RUN(corpus_npy_cut_and_mutated);
 }

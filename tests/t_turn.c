@@ -199,7 +199,7 @@ tf_metric_axioms(void)
     T_EQ(asym, 0);
     T_EQ(tri, 0);
     T_EQ(range, 0);
-    T_NEAR(turn_normalise(M_PI / 2), 0.5, 1e-15);
+    T_NEAR(turn_normalise(M_PI / 4), 0.5, 1e-15);
     T_NEAR(turn_normalise(10.0), 1.0, 0);
 }
 

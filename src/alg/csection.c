@@ -98,28 +98,31 @@ bool
 csection_folds(const CSection *cs)
 {
     int n = cs->n_points, ns = (n - 1) * CSECTION_CHORDS;
-    double prev[3], cur[3], dprev[3] = { 0, 0, 0 };
-    bool have = false;
+    double *dir = alloc_array((size_t)ns, 3 * sizeof(double), "curve directions", NULL);
+    if (!dir) {
+        return false;
+    }
+    double prev[3], cur[3];
     csection_curve_at(cs, 0, prev);
-    for (int s = 1; s <= ns; s++) {
-        csection_curve_at(cs, cs->knot[n - 1] * s / ns, cur);
+    for (int s = 0; s < ns; s++) {
+        csection_curve_at(cs, cs->knot[n - 1] * (s + 1) / ns, cur);
         double d[3] = { cur[0] - prev[0], cur[1] - prev[1], cur[2] - prev[2] };
         double l = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-        if (l > 1e-12) {
-            if (have) {
-                double c = (d[0] * dprev[0] + d[1] * dprev[1] + d[2] * dprev[2]) / l;
-                if (c < -0.5) {
-                    return true;
-                }
-            }
-            for (int j = 0; j < 3; j++) {
-                dprev[j] = d[j] / l;
-            }
-            have = true;
+        for (int j = 0; j < 3; j++) {
+            dir[3 * s + j] = l > 0 ? d[j] / l : 0;
         }
         memcpy(prev, cur, sizeof prev);
     }
-    return false;
+    /* a turn of more than 120 degrees within one piece's worth of chords */
+    bool fold = false;
+    for (int s = 0; s < ns && !fold; s++) {
+        for (int t = s + 1; t < ns && t <= s + CSECTION_CHORDS && !fold; t++) {
+            fold = dir[3 * s] * dir[3 * t] + dir[3 * s + 1] * dir[3 * t + 1] +
+                   dir[3 * s + 2] * dir[3 * t + 2] < -0.5;
+        }
+    }
+    alloc_free(dir);
+    return fold;
 }
 
 int

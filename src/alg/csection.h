@@ -26,8 +26,9 @@
  * Points outside the slice image are allowed (samples there are NaN: the
  * sweep left the volume).  A curve that folds back on itself (A, B, A) or
  * loops is a valid spline: the flattened image is defined and shows the
- * same tissue twice; csection_folds tells when consecutive spline chords
- * turn by more than 120 degrees within a point spacing (a cusp).
+ * same tissue twice; csection_folds tells when the curve's direction turns
+ * by more than 120 degrees within one piece's worth of arc (a cusp or a
+ * fold back).
  * spacing <= 0 (0 = finest voxel spacing), depth < 0: ERR_RANGE.
  */
 #ifndef ANAMICA_CSECTION_H
@@ -70,7 +71,7 @@ void csection_free(CSection *cs);
 /* The curve at parameter t (0 .. knot[n-1], clamped), patient mm. */
 void csection_curve_at(const CSection *cs, double t, double p[3]);
 
-/* True when the sampled curve has a turn sharper than 120 degrees. */
+/* True when the curve folds back (see above). */
 bool csection_folds(const CSection *cs);
 
 /* The curved surface as a grid mesh (every step-th pixel) with one value a

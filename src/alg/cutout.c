@@ -391,6 +391,7 @@ cutout_render(Img **out, Vol *v, const Mesh *templ, const CutOpts *o, Progress *
     RastMesh rm[2] = { { shown, { 230, 200, 170 }, NULL }, { &face, { 255, 255, 255 }, vrgb } };
     sc.meshes = rm;
     sc.n_meshes = 2;
+    sc.use_vert_rgb = true;
     sc.view = o->view;
     sc.threads = o->threads;
     /* a cut frames the whole template, so that moving the cut keeps the zoom;

@@ -1007,7 +1007,7 @@ rast_render_depth(Img **rgb, Img **depth, const RastScene *sc, Progress *pg, Err
         for (int j = 0; j < 3; j++) {
             mi->rgb[j] = sc->meshes[m].rgb[j];
         }
-        mi->vert_rgb = sc->meshes[m].vert_rgb;
+        mi->vert_rgb = sc->use_vert_rgb ? sc->meshes[m].vert_rgb : NULL;
         c->nvert_all += me->n_vert;
         ntri += me->n_tri;
         if (ntri >= RAST_NO_ID || me->n_tri >= RAST_NO_ID) {

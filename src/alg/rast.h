@@ -50,7 +50,9 @@ typedef struct RastMesh {
     uint8_t rgb[3];
     const float *vert_rgb; /* 3 per vertex, 0..255, NULL = mesh colour: a textured
                               surface (a section); interpolated across each triangle
-                              with the same barycentrics as the normal, then lit */
+                              with the same barycentrics as the normal, then lit.
+                              Read only when RastScene.use_vert_rgb is set, so that
+                              code filling RastMesh field by field stays safe */
 } RastMesh;
 
 typedef struct RastScene {
@@ -65,6 +67,7 @@ typedef struct RastScene {
                               so that a changing mesh keeps the frame); false: the
                               meshes' box */
     double box_min[3], box_max[3];
+    bool use_vert_rgb;     /* false (default): every RastMesh.vert_rgb is ignored */
 } RastScene;
 
 /* view_default, shade_default, black background, all cores, no meshes. */

@@ -349,6 +349,6 @@ turn_distance_brute(TurnMatch *out, const TurnFn *a, const TurnFn *b, Err *e)
 double
 turn_normalise(double dist)
 {
-    double m = dist / M_PI;
+    double m = dist / (0.5 * M_PI);
     return m < 1.0 ? (m > 0.0 ? m : 0.0) : 1.0;
 }

@@ -21,10 +21,12 @@
  * two vertices): O(mn log mn) time, O(mn) memory.  turn_distance_brute
  * evaluates F directly at every event: O(mn (m + n)), the reference for the
  * tests and the benchmark.
- * Normalised metric: M = min(1, D / pi): D is an RMS direction difference, and
- * pi is the difference between a curve and itself traversed backwards (every
- * direction opposite); M = 0.5 is a 90 degree RMS difference.  Below
- * TURN_SIMILAR (0.5) the shapes are called similar, as in the 1993 system.
+ * Normalised metric: M = min(1, D / (pi / 2)): D is an RMS direction
+ * difference; M = 1 at 90 degrees RMS (directions perpendicular on average),
+ * M = 0.5 at 45 degrees.  The scale was chosen on ch2 (doc/volumetrics.md):
+ * two white-matter patches give M about 0.1-0.25, white matter against
+ * background, grey matter or ventricle 0.55-1.  Below TURN_SIMILAR (0.5) the
+ * shapes are called similar, as in the 1993 system.
  * Histogram polygon (turn_hist_polygon): bins b = 0 .. B-1 with counts c_b,
  * heights y_b = c_b / max c (peak normalisation), x_b = (b + 0.5) / B (bin
  * centres, width 1 in all); the polygon runs (0, -P), (1, -P), (1, y_{B-1}),

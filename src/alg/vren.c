@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <pthread.h>
+#include <stddef.h>
 #include <stdatomic.h>
 #include <string.h>
 #include <unistd.h>
@@ -16,6 +17,7 @@
 struct VrenBricks {
     int nb[3];
     float *mn, *mx;        /* nb[0]*nb[1]*nb[2] each */
+    float *gx;             /* largest |gradient| (units per mm) the brick's samples can have */
 };
 
 typedef struct VCut {
@@ -34,7 +36,10 @@ typedef struct VCtx {
     Camera cam;
     Mat4 to_ijk;           /* patient mm -> index */
     double gm[3][3];       /* index gradient -> patient gradient (M^-T) */
-    double gnorm;          /* bound of |gm g| / |g|_inf-ish: see vren_bricks_gmax */
+    double hull[2][3];     /* index box holding every active brick (not mip) */
+    bool none;             /* no brick active: every ray gives the background */
+    int nq;                /* tissues that can show: surface (value, width) or */
+    double qa[TF_TISSUES_MAX], qb[TF_TISSUES_MAX];  /* transparent (lo, hi) */
     double step, ratio;    /* mm; step / step0 */
     double light[3];
     double wall_min;       /* lowest value of an opaque tissue */
@@ -50,6 +55,108 @@ typedef struct VCtx {
 
 /* --- bricks ---------------------------------------------------------------- */
 
+typedef struct BCtx {
+    VrenBricks *b;
+    const float *vals;
+    int n[3];
+    size_t sy, sz;
+    double gm[3][3];       /* index gradient -> patient gradient (M^-T) */
+    atomic_int next;
+} BCtx;
+
+/* |M^-T g| of the central difference at voxel (x, y, z), neighbours clamped
+ * (the same differences vren_grad interpolates). */
+static double
+vren_bricks_gvox(const BCtx *c, int x, int y, int z)
+{
+    int xm = x > 0 ? x - 1 : 0, xp = x < c->n[0] - 1 ? x + 1 : x;
+    int ym = y > 0 ? y - 1 : 0, yp = y < c->n[1] - 1 ? y + 1 : y;
+    int zm = z > 0 ? z - 1 : 0, zp = z < c->n[2] - 1 ? z + 1 : z;
+    const float *q = c->vals;
+    size_t r = (size_t)y * c->sy + (size_t)z * c->sz;
+    double g[3];
+    g[0] = 0.5 * (q[r + (size_t)xp] - q[r + (size_t)xm]);
+    size_t rx = (size_t)x + (size_t)z * c->sz;
+    g[1] = 0.5 * (q[rx + (size_t)yp * c->sy] - q[rx + (size_t)ym * c->sy]);
+    size_t rz = (size_t)x + (size_t)y * c->sy;
+    g[2] = 0.5 * (q[rz + (size_t)zp * c->sz] - q[rz + (size_t)zm * c->sz]);
+    double s = 0;
+    for (int a = 0; a < 3; a++) {
+        double w = c->gm[a][0] * g[0] + c->gm[a][1] * g[1] + c->gm[a][2] * g[2];
+        s += w * w;
+    }
+    return sqrt(s);
+}
+
+/* One z slab of bricks: value min/max over what the cells' samples and
+ * gradient stencils read, and the largest voxel gradient the cells'
+ * trilinear gradients interpolate (a convex combination: an exact bound). */
+static void
+vren_bricks_slab(BCtx *c, int bz)
+{
+    VrenBricks *b = c->b;
+    const int *n = c->n;
+    for (int by = 0; by < b->nb[1]; by++) {
+        for (int bx = 0; bx < b->nb[0]; bx++) {
+            /* cells i0 in [8b, 8b + 7] read voxels i0 - 1 .. i0 + 2 */
+            int lo[3], hi[3], glo[3], ghi[3], bb[3] = { bx, by, bz };
+            for (int a = 0; a < 3; a++) {
+                lo[a] = bb[a] * VREN_BRICK - 1;
+                hi[a] = bb[a] * VREN_BRICK + VREN_BRICK + 1;
+                lo[a] = lo[a] < 0 ? 0 : lo[a];
+                hi[a] = hi[a] > n[a] - 1 ? n[a] - 1 : hi[a];
+                glo[a] = bb[a] * VREN_BRICK;
+                ghi[a] = glo[a] + VREN_BRICK;
+                ghi[a] = ghi[a] > n[a] - 1 ? n[a] - 1 : ghi[a];
+            }
+            float mn = INFINITY, mx = -INFINITY;
+            for (int z = lo[2]; z <= hi[2]; z++) {
+                for (int y = lo[1]; y <= hi[1]; y++) {
+                    const float *row = c->vals + (size_t)z * c->sz + (size_t)y * c->sy;
+                    for (int x = lo[0]; x <= hi[0]; x++) {
+                        float f = row[x];
+                        mn = f < mn ? f : mn;
+                        mx = f > mx ? f : mx;
+                    }
+                }
+            }
+            double gx = 0;
+            if (mx > mn) {
+                for (int z = glo[2]; z <= ghi[2]; z++) {
+                    for (int y = glo[1]; y <= ghi[1]; y++) {
+                        for (int x = glo[0]; x <= ghi[0]; x++) {
+                            double g = vren_bricks_gvox(c, x, y, z);
+                            gx = g > gx ? g : gx;
+                        }
+                    }
+                }
+            }
+            size_t i = (size_t)bx + (size_t)b->nb[0] * ((size_t)by + (size_t)b->nb[1] *
+                                                      (size_t)bz);
+            b->mn[i] = mn;
+            b->mx[i] = mx;
+            /* margin for the rounding of the interpolation */
+            b->gx[i] = (float)(gx * (1 + 1e-5));
+        }
+    }
+}
+
+static void *
+vren_bricks_worker(void *p)
+{
+    BCtx *c = p;
+    for (;;) {
+        int bz = atomic_fetch_add(&c->next, 1);
+        if (bz >= c->b->nb[2]) {
+            break;
+        }
+        vren_bricks_slab(c, bz);
+    }
+    return NULL;
+}
+
+static int vren_threads(int want);
+
 int
 vren_bricks_new(VrenBricks **out, Vol *v, Err *e)
 {
@@ -58,51 +165,48 @@ vren_bricks_new(VrenBricks **out, Vol *v, Err *e)
     if (!vals) {
         return e->code ? e->code : ERR_NOMEM;
     }
+    Mat4 inv;
+    if (!mat4_invert(&inv, &v->ijk_to_ras)) {
+        return err_set(e, ERR_RANGE, "volume: the voxel-to-patient matrix is singular");
+    }
     VrenBricks *b = alloc_zero(1, sizeof *b, "volume bricks", e);
     if (!b) {
         return ERR_NOMEM;
     }
-    int n[3];
+    BCtx c;
+    memset(&c, 0, sizeof c);
     size_t nbt = 1;
     for (int a = 0; a < 3; a++) {
-        n[a] = (int)v->dim[a];
-        b->nb[a] = (n[a] + VREN_BRICK - 1) / VREN_BRICK;
+        c.n[a] = (int)v->dim[a];
+        b->nb[a] = (c.n[a] + VREN_BRICK - 1) / VREN_BRICK;
         nbt *= (size_t)b->nb[a];
+        for (int j = 0; j < 3; j++) {
+            c.gm[a][j] = inv.m[j][a];
+        }
     }
     b->mn = alloc_array(nbt, sizeof *b->mn, "volume bricks", e);
     b->mx = alloc_array(nbt, sizeof *b->mx, "volume bricks", e);
-    if (!b->mn || !b->mx) {
+    b->gx = alloc_array(nbt, sizeof *b->gx, "volume bricks", e);
+    if (!b->mn || !b->mx || !b->gx) {
         vren_bricks_free(b);
         return ERR_NOMEM;
     }
-    size_t sy = (size_t)n[0], sz = (size_t)n[0] * (size_t)n[1];
-    for (int bz = 0; bz < b->nb[2]; bz++) {
-        for (int by = 0; by < b->nb[1]; by++) {
-            for (int bx = 0; bx < b->nb[0]; bx++) {
-                /* cells i0 in [8b, 8b + 7] read voxels i0 - 1 .. i0 + 2 */
-                int lo[3], hi[3], bb[3] = { bx, by, bz };
-                for (int a = 0; a < 3; a++) {
-                    lo[a] = bb[a] * VREN_BRICK - 1;
-                    hi[a] = bb[a] * VREN_BRICK + VREN_BRICK + 1;
-                    lo[a] = lo[a] < 0 ? 0 : lo[a];
-                    hi[a] = hi[a] > n[a] - 1 ? n[a] - 1 : hi[a];
-                }
-                float mn = INFINITY, mx = -INFINITY;
-                for (int z = lo[2]; z <= hi[2]; z++) {
-                    for (int y = lo[1]; y <= hi[1]; y++) {
-                        const float *row = vals + (size_t)z * sz + (size_t)y * sy;
-                        for (int x = lo[0]; x <= hi[0]; x++) {
-                            float f = row[x];
-                            mn = f < mn ? f : mn;
-                            mx = f > mx ? f : mx;
-                        }
-                    }
-                }
-                size_t i = (size_t)bx + (size_t)b->nb[0] * ((size_t)by + (size_t)b->nb[1] *
-                                                          (size_t)bz);
-                b->mn[i] = mn;
-                b->mx[i] = mx;
-            }
+    c.b = b;
+    c.vals = vals;
+    c.sy = (size_t)c.n[0];
+    c.sz = (size_t)c.n[0] * (size_t)c.n[1];
+    atomic_init(&c.next, 0);
+    int nt = vren_threads(0);
+    nt = nt > b->nb[2] ? b->nb[2] : nt;
+    pthread_t th[VREN_THREADS_MAX];
+    bool started[VREN_THREADS_MAX];
+    for (int k = 1; k < nt; k++) {
+        started[k] = pthread_create(&th[k], NULL, vren_bricks_worker, &c) == 0;
+    }
+    vren_bricks_worker(&c);
+    for (int k = 1; k < nt; k++) {
+        if (started[k]) {
+            pthread_join(th[k], NULL);
         }
     }
     *out = b;
@@ -115,6 +219,7 @@ vren_bricks_free(VrenBricks *b)
     if (b) {
         alloc_free(b->mn);
         alloc_free(b->mx);
+        alloc_free(b->gx);
         alloc_free(b);
     }
 }
@@ -292,6 +397,55 @@ vren_grad(const VCtx *c, const int i0[3], const double f[3], double gw[3])
     }
 }
 
+/* Whether a sample of value f whose gradient magnitude is at most gb can
+ * be visible: tf_may_show for one value, inline, with the tissues that can
+ * show listed per frame.  Consistent with tf_classify's tests. */
+static inline bool
+vren_may(const VCtx *c, double f, double gb)
+{
+    if (c->tf->mode == TF_SURFACE) {
+        for (int i = 0; i < c->nq; i++) {
+            if (fabs(c->qa[i] - f) <= c->qb[i] * gb) {
+                return true;
+            }
+        }
+        return false;
+    }
+    if (!(gb > 0)) {
+        return false;
+    }
+    for (int i = 0; i < c->nq; i++) {
+        if (f >= c->qa[i] && f <= c->qb[i]) {
+            return true;
+        }
+    }
+    return false;
+}
+
+/* vren_grad for a cell whose whole stencil lies inside the volume: the same
+ * sums in the same order, with no clamping. */
+static inline void
+vren_grad_in(const VCtx *c, const int i0[3], const double f[3], double gw[3])
+{
+    const float *q = c->vals + (size_t)i0[0] + (size_t)i0[1] * c->sy + (size_t)i0[2] * c->sz;
+    size_t sy = c->sy, sz = c->sz;
+    double g[3] = { 0, 0, 0 };
+    for (int k = 0; k < 8; k++) {
+        int dx = k & 1, dy = (k >> 1) & 1, dz = (k >> 2) & 1;
+        double w = (dx ? f[0] : 1 - f[0]) * (dy ? f[1] : 1 - f[1]) * (dz ? f[2] : 1 - f[2]);
+        if (w == 0) {
+            continue;
+        }
+        const float *r = q + (size_t)dx + (dy ? sy : 0) + (dz ? sz : 0);
+        g[0] += w * (0.5 * (r[1] - r[-1]));
+        g[1] += w * (0.5 * (r[sy] - r[-(ptrdiff_t)sy]));
+        g[2] += w * (0.5 * (r[sz] - r[-(ptrdiff_t)sz]));
+    }
+    for (int a = 0; a < 3; a++) {
+        gw[a] = c->gm[a][0] * g[0] + c->gm[a][1] * g[1] + c->gm[a][2] * g[2];
+    }
+}
+
 /* --- one ray ------------------------------------------------------------------ */
 
 static inline int
@@ -379,7 +533,7 @@ vren_ray(const VCtx *c, double px, double py, float *pix, float *dep)
     /* clip to the footprint */
     double t0 = -INFINITY, t1 = INFINITY;
     for (int a = 0; a < 3; a++) {
-        double lo = -0.5, hi = c->n[a] - 0.5;
+        double lo = c->hull[0][a], hi = c->hull[1][a];
         if (di[a] == 0) {
             if (oi[a] < lo || oi[a] > hi) {
                 t1 = -INFINITY;
@@ -400,7 +554,7 @@ vren_ray(const VCtx *c, double px, double py, float *pix, float *dep)
     }
     double acc[3] = { 0, 0, 0 }, A = 0, best = -INFINITY, tbest = NAN, tdepth = NAN;
     bool any = false;
-    if (t0 <= t1) {
+    if (t0 <= t1 && !c->none) {
         VCut cuts[VREN_CUTS_MAX];
         int nc = 0;
         for (int k = 0; k < o->n_cuts; k++) {
@@ -498,12 +652,17 @@ vren_ray(const VCtx *c, double px, double py, float *pix, float *dep)
                 kk += 1;
                 continue;
             }
-            if (!tf_may_show(tf, f, f, c->bgmax[bi])) {
+            if (!vren_may(c, f, c->bgmax[bi])) {
                 kk += 1;
                 continue;
             }
             double gw[3];
-            vren_grad(c, i0, fr, gw);
+            if (i0[0] >= 1 && i0[0] + 2 < c->n[0] && i0[1] >= 1 && i0[1] + 2 < c->n[1] &&
+                i0[2] >= 1 && i0[2] + 2 < c->n[2]) {
+                vren_grad_in(c, i0, fr, gw);
+            } else {
+                vren_grad(c, i0, fr, gw);
+            }
             double gl = sqrt(gw[0] * gw[0] + gw[1] * gw[1] + gw[2] * gw[2]);
             float rgb[3];
             double a = tf_classify(tf, f, gl, rgb);
@@ -734,30 +893,6 @@ vren_render(Img **img, Img **depth, Vol *v, const VrenOpts *o, Progress *pg, Err
     if (!c.vals) {
         return e->code ? e->code : ERR_NOMEM;
     }
-    /* |M^-T g| <= ||M^-1||_F |g|; |g| <= sqrt(3) range / 2 for central differences */
-    double fro = 0;
-    for (int a = 0; a < 3; a++) {
-        for (int j = 0; j < 3; j++) {
-            fro += c.gm[a][j] * c.gm[a][j];
-        }
-    }
-    /* columns orthogonal (the usual case): the spectral norm is 1 / the smallest spacing */
-    bool orth = true;
-    for (int a = 0; a < 3 && orth; a++) {
-        for (int b2 = a + 1; b2 < 3; b2++) {
-            double dp = 0, na = 0, nb = 0;
-            for (int j = 0; j < 3; j++) {
-                dp += v->ijk_to_ras.m[j][a] * v->ijk_to_ras.m[j][b2];
-                na += v->ijk_to_ras.m[j][a] * v->ijk_to_ras.m[j][a];
-                nb += v->ijk_to_ras.m[j][b2] * v->ijk_to_ras.m[j][b2];
-            }
-            if (fabs(dp) > 1e-9 * sqrt(na * nb)) {
-                orth = false;
-                break;
-            }
-        }
-    }
-    c.gnorm = (orth ? 1.0 / hmin : sqrt(fro)) * sqrt(3.0) * 0.5 * (1 + 1e-6);
     camera_dir_to_world(&c.cam, o->shade.light_dir, c.light);
     double ll = sqrt(c.light[0] * c.light[0] + c.light[1] * c.light[1] +
                      c.light[2] * c.light[2]);
@@ -802,11 +937,46 @@ vren_render(Img **img, Img **depth, Vol *v, const VrenOpts *o, Progress *pg, Err
         rc = e->code ? e->code : ERR_NOMEM;
         goto fail;
     }
-    for (size_t i = 0; i < nbt; i++) {
-        double range = (double)c.br->mx[i] - (double)c.br->mn[i];
-        c.bgmax[i] = (float)(c.gnorm * range * (1 + 1e-5));
-        c.active[i] = tf_may_show(&o->tf, c.br->mn[i], c.br->mx[i], c.bgmax[i]);
+    for (int i = 0; i < o->tf.n && o->tf.mode != TF_MIP; i++) {
+        const TfTissue *t = &o->tf.t[i];
+        if (t->opacity <= 0) {
+            continue;
+        }
+        if (o->tf.mode == TF_SURFACE) {
+            c.qa[c.nq] = t->value;
+            c.qb[c.nq++] = t->width;
+        } else {
+            c.qa[c.nq] = i > 0 ? o->tf.t[i - 1].value : t->value;
+            c.qb[c.nq++] = i + 1 < o->tf.n ? o->tf.t[i + 1].value : t->value;
+        }
     }
+    int blo[3] = { INT32_MAX, INT32_MAX, INT32_MAX }, bhi[3] = { -1, -1, -1 };
+    for (size_t i = 0; i < nbt; i++) {
+        c.bgmax[i] = c.br->gx[i];
+        c.active[i] = tf_may_show(&o->tf, c.br->mn[i], c.br->mx[i], c.bgmax[i]);
+        if (c.active[i]) {
+            int bb[3] = { (int)(i % (size_t)c.br->nb[0]),
+                          (int)(i / (size_t)c.br->nb[0] % (size_t)c.br->nb[1]),
+                          (int)(i / ((size_t)c.br->nb[0] * (size_t)c.br->nb[1])) };
+            for (int a = 0; a < 3; a++) {
+                blo[a] = bb[a] < blo[a] ? bb[a] : blo[a];
+                bhi[a] = bb[a] > bhi[a] ? bb[a] : bhi[a];
+            }
+        }
+    }
+    /* samples outside the hull fall in inactive bricks (opacity 0), so the
+     * hull may be a little larger than the active cells, never smaller */
+    c.none = o->tf.mode != TF_MIP && bhi[0] < 0;
+    for (int a = 0; a < 3; a++) {
+        c.hull[0][a] = blo[a] <= 0 ? -0.5 : blo[a] * VREN_BRICK - 0.5;
+        c.hull[1][a] = bhi[a] >= c.br->nb[a] - 1 ? c.n[a] - 0.5 :
+                       (bhi[a] + 1) * VREN_BRICK + 0.5;
+        if (o->tf.mode == TF_MIP || o->no_skip || o->n_cuts > 0) {
+            c.hull[0][a] = -0.5;
+            c.hull[1][a] = c.n[a] - 0.5;
+        }
+    }
+    c.none = c.none && !o->no_skip && o->n_cuts == 0;
     c.img = im;
     c.depth = dp;
     c.band_rows = o->preview * ((16 + o->preview - 1) / o->preview);

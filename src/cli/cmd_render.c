@@ -39,7 +39,7 @@ render_help(void)
            "  --preview K    one ray per KxK pixels\n"
            "  --cut B        cut away voxels X0:X1,Y0:Y1,Z0:Z1 (inclusive; repeatable); the\n"
            "                 walls are opaque and show the grey values inside\n"
-           "  --json         one JSON object; seconds = the rendering alone\n"
+           "  --json         one JSON object; seconds = the rendering alone (bricks apart)\n"
            "  --repeat N     render N times, report the median seconds\n"
            "  --rehearse     surgery rehearsal: a WxH mm channel from --entry toward --target\n"
            "                 (patient mm, RAS), deepened in --steps N (default 8) frames\n"
@@ -459,17 +459,18 @@ CLI_COMMAND(render, "volume rendering: surface, transparent, mip, cut-aways, reh
     if (!vol_values(vol, &e)) {
         goto fail;
     }
+    /* the bricks belong to the volume (made once, as the TUI keeps them) */
+    double tb = render_now();
+    if (vren_bricks_new(&br, vol, &e)) {
+        goto fail;
+    }
+    double bsec = render_now() - tb;
+    o.bricks = br;
     for (int r = 0; r < repeat; r++) {
         img_free(im);
         img_free(dp);
         im = dp = NULL;
         double t0 = render_now();
-        vren_bricks_free(br);
-        br = NULL;
-        if (vren_bricks_new(&br, vol, &e)) {
-            goto fail;
-        }
-        o.bricks = br;
         if (vren_render(&im, depth_out ? &dp : NULL, vol, &o, NULL, &e)) {
             goto fail;
         }
@@ -500,9 +501,10 @@ CLI_COMMAND(render, "volume rendering: surface, transparent, mip, cut-aways, reh
         cli_json_str(stdout, in.paths[0]);
         const char *mn[] = { "surface", "transparent", "mip" };
         printf(", \"mode\": \"%s\", \"w\": %d, \"h\": %d, \"step_mm\": %.6g, "
-               "\"window\": [%.6g, %.6g], \"cuts\": %d, \"seconds\": %.6f, \"repeat\": %d}\n",
+               "\"window\": [%.6g, %.6g], \"cuts\": %d, \"seconds\": %.6f, \"repeat\": %d, "
+               "\"bricks_seconds\": %.6f}\n",
                mn[o.tf.mode], im->w, im->h, o.step > 0 ? o.step : 0.0, o.tf.lo, o.tf.hi,
-               n_cut, sec, repeat);
+               n_cut, sec, repeat, bsec);
     }
     img_free(im);
     img_free(dp);

@@ -131,7 +131,9 @@ sec_cmp_d(const void *a, const void *b)
 static void
 sec_json_vec(FILE *fp, const char *name, const double *v, bool comma)
 {
-    fprintf(fp, "\"%s\": [%.9g, %.9g, %.9g]%s", name, v[0], v[1], v[2], comma ? ", " : "");
+    /* + 0.0 turns -0 into 0 */
+    fprintf(fp, "\"%s\": [%.9g, %.9g, %.9g]%s", name, v[0] + 0.0, v[1] + 0.0, v[2] + 0.0,
+            comma ? ", " : "");
 }
 
 static int
@@ -156,6 +158,7 @@ sec_surface(const char *path, const CSection *cs, double lo, double hi, double a
     RastMesh rm = { &m, { 255, 255, 255 }, rgb };
     sc.meshes = &rm;
     sc.n_meshes = 1;
+    sc.use_vert_rgb = true;
     sc.view.az = az;
     sc.view.el = el;
     sc.view.w = w;

@@ -54,6 +54,9 @@ main(int argc, char **argv)
         main_help(stdout);
         return CLI_OK;
     }
+    if (strcmp(argv[1], "--check-menu") == 0) {
+        return cmd_check_menu(argc - 1, argv + 1);
+    }
     if (strcmp(argv[1], "--version") == 0) {
         printf("anamica %s\n", ANAMICA_VERSION);
         return CLI_OK;

@@ -106,6 +106,9 @@ static const MenuOpField f_orbit[] = {
 };
 static const MenuOpField f_render[] = {
     CHO("view", "front|back|left|right|top|bottom", "front", "the side seen"),
+    CHO("mode", "surface|transparent|mip", "surface",
+        "volume rendering: shaded surface, transparent tissues, maximum intensity"),
+    CHO("preset", "skin|bone|vessels|brain", "skin", "the tissue the transfer function shows"),
     NUM("azimuth", -180, 180, false, "0", "rotation about the vertical axis (degrees)"),
     NUM("elevation", -90, 90, false, "0", "tilt up or down (degrees)"),
 };

@@ -20,7 +20,7 @@
 
 typedef enum { UI_GFX_NONE, UI_GFX_CELLS, UI_GFX_SIXEL, UI_GFX_COUNT } UiGfx;
 
-typedef enum { UIW_SLICE, UIW_IMAGE, UIW_PLOT, UIW_JOBS, UIW_HELP, UIW_SURFACE, UIW_COUNT } UiWinKind;
+typedef enum { UIW_SLICE, UIW_IMAGE, UIW_PLOT, UIW_JOBS, UIW_HELP, UIW_SURFACE, UIW_RENDER, UIW_COUNT } UiWinKind;
 
 typedef struct UiWin {
     UiWinKind kind;
@@ -43,6 +43,10 @@ typedef struct UiWin {
     /* UIW_SURFACE: a mesh, drawn anew at the window's size from (az, el, zoom) */
     struct Mesh *mesh;       /* owned */
     double az, el, zoom;
+    /* UIW_RENDER: a volume rendering, made again by a job when the view changes */
+    char mode[16], preset[16];
+    int wid;                 /* serial number: jobs find their window by it */
+    bool rendering;          /* a render job for this window is running */
 } UiWin;
 
 enum { UI_MAX_WINS = 24 };
@@ -67,6 +71,7 @@ typedef struct Ui {
     double picks[64][2];     /* points placed with Enter, image pixels of the focused window */
     int n_picks;
     int n_results;           /* numbering of result windows */
+    int next_wid;
 } Ui;
 
 typedef struct UiOpts {

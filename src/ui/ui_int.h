@@ -47,5 +47,6 @@ bool ui_view_cross_px(Ui *ui, const UiWin *w, int *x, int *y);
 void ui_cross_move(Ui *ui, UiWin *w, int dx, int dy, int dslice);
 int ui_open(Ui *ui, const char *path);
 void ui_dirty_all(Ui *ui);
+void ui_relayout_now(Ui *ui);
 
 #endif

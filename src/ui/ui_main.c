@@ -82,6 +82,13 @@ ui_open(Ui *ui, const char *path)
 }
 
 void
+ui_relayout_now(Ui *ui)
+{
+    ui_layout(ui, LINES, COLS);
+    ui->relayout = true;
+}
+
+void
 ui_dirty_all(Ui *ui)
 {
     for (int i = 0; i < ui->n_wins; i++) {
@@ -249,6 +256,7 @@ ui_context(const Ui *ui)
     case UIW_SLICE: case UIW_IMAGE: return MENU_CTX_IMAGE;
     case UIW_JOBS: return MENU_CTX_JOBLIST;
     case UIW_SURFACE: return MENU_CTX_SURFACE;
+    case UIW_RENDER: return MENU_CTX_RENDER;
     default: return MENU_CTX_GLOBAL;
     }
 }

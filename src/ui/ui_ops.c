@@ -16,6 +16,8 @@
 #include "../alg/iwin.h"
 #include "../alg/meshm.h"
 #include "../alg/rast.h"
+#include "../alg/tf.h"
+#include "../alg/vren.h"
 #include "../alg/oslice.h"
 #include "../alg/pctl.h"
 #include "../alg/probe.h"
@@ -337,7 +339,10 @@ ui_img_job_submit(Ui *ui, int op, const UiArgs *args)
 }
 
 typedef struct UiIsoResult UiIsoResult;
+typedef struct UiVrenResult UiVrenResult;
 static void ui_iso_collect(Ui *ui, Job *j, UiIsoResult *r);
+static void ui_vren_collect(Ui *ui, UiVrenResult *r);
+static void ui_vren_result_free(void *p);
 static void ui_iso_result_free(void *p);
 #define UI_ISO_PREFIX "isosurface"
 
@@ -349,7 +354,14 @@ ui_jobs_collect(Ui *ui)
     Job *j;
     while ((j = sched_completed_pop(ui->sched)) != NULL) {
         JobState st = job_state(j);
-        if (st == JOB_DONE && strncmp(job_name(j), UI_ISO_PREFIX, strlen(UI_ISO_PREFIX)) == 0) {
+        if (st == JOB_DONE && strncmp(job_name(j), "rendering", 9) == 0) {
+            UiVrenResult *vr = job_take_result(j);
+            if (vr) {
+                ui_vren_collect(ui, vr);
+                ui_vren_result_free(vr);
+                ui_say(ui, "done: %s (%.2f s)", job_name(j), job_elapsed(j));
+            }
+        } else if (st == JOB_DONE && strncmp(job_name(j), UI_ISO_PREFIX, strlen(UI_ISO_PREFIX)) == 0) {
             UiIsoResult *ir = job_take_result(j);
             if (ir) {
                 ui_iso_collect(ui, j, ir);
@@ -507,12 +519,162 @@ ui_iso_collect(Ui *ui, Job *j, UiIsoResult *r)
            w->mesh->n_tri, r->mm.area_mm2, r->mm.components, job_elapsed(j));
 }
 
+/* ---- volume rendering ---- */
+
+#define UI_VREN_PREFIX "rendering"
+
+typedef struct UiVrenJob {
+    Vol *vol;            /* a reference of its own */
+    VrenOpts o;
+    int wid;             /* the window the image goes to */
+} UiVrenJob;
+
+struct UiVrenResult {
+    Img *img;
+    int wid;
+};
+
+static void
+ui_vren_job_free(void *p)
+{
+    UiVrenJob *j = p;
+    if (j) {
+        vol_unref(j->vol);
+        free(j);
+    }
+}
+
+static void
+ui_vren_result_free(void *p)
+{
+    UiVrenResult *r = p;
+    if (r) {
+        img_free(r->img);
+        free(r);
+    }
+}
+
+static int
+ui_vren_job_run(void **out, void *ctx, Progress *pg, Err *e)
+{
+    UiVrenJob *j = ctx;
+    UiVrenResult *r = calloc(1, sizeof *r);
+    if (!r) {
+        return err_set(e, ERR_NOMEM, "out of memory");
+    }
+    r->wid = j->wid;
+    int rc = vren_render(&r->img, NULL, j->vol, &j->o, pg, e);
+    if (rc) {
+        ui_vren_result_free(r);
+        return rc;
+    }
+    *out = r;
+    return ERR_OK;
+}
+
+/* Starts (again) the rendering of window w at its current pixel size. */
+static void
+ui_vren_start(Ui *ui, UiWin *w)
+{
+    Err e;
+    int cw, ch;
+    Pix *r = ui_win_raster(ui, w, &cw, &ch);
+    if (!r || !ui->vol) {
+        pix_free(r);
+        return;
+    }
+    UiVrenJob *j = calloc(1, sizeof *j);
+    if (!j) {
+        pix_free(r);
+        return;
+    }
+    vren_opts_default(&j->o);
+    j->o.view.az = w->az;
+    j->o.view.el = w->el;
+    j->o.view.zoom = w->zoom > 0 ? w->zoom : 1;
+    j->o.view.w = r->w;
+    j->o.view.h = r->h;
+    pix_free(r);
+    double lo, hi;
+    vol_range(ui->vol, &lo, &hi);
+    bool ct = lo < -500; /* Hounsfield units: air is about -1000 */
+    if (tf_preset(&j->o.tf, w->preset, ct, lo, hi, &e)) {
+        ui_say(ui, "%s", e.msg);
+        free(j);
+        return;
+    }
+    j->o.tf.mode = strcmp(w->mode, "mip") == 0 ? TF_MIP
+                 : strcmp(w->mode, "transparent") == 0 ? TF_TRANSPARENT : TF_SURFACE;
+    j->vol = vol_ref(ui->vol);
+    j->wid = w->wid;
+    char name[96];
+    snprintf(name, sizeof name, UI_VREN_PREFIX " %s %s az %.0f el %.0f", w->mode, w->preset,
+             w->az, w->el);
+    Job *job = job_new(name, ui_vren_job_run, j, ui_vren_job_free, ui_vren_result_free, &e);
+    if (!job) {
+        ui_vren_job_free(j);
+        ui_say(ui, "%s", e.msg);
+        return;
+    }
+    if (sched_submit(ui->sched, job, &e)) {
+        ui_say(ui, "%s", e.msg);
+    } else {
+        w->rendering = true;
+        ui_say(ui, "rendering %s (%s) ...", w->mode, w->preset);
+        ui_journal(ui, "anamica render %s --mode %s --preset %s --az %g --el %g --size %dx%d -o "
+                   "render%d.png", ui->path, w->mode, w->preset, w->az, w->el, j->o.view.w,
+                   j->o.view.h, w->wid);
+    }
+    job_unref(job);
+}
+
+static void
+ui_vren_collect(Ui *ui, UiVrenResult *r)
+{
+    for (int i = 0; i < ui->n_wins; i++) {
+        UiWin *w = ui->wins[i];
+        if (w->wid == r->wid && w->kind == UIW_RENDER) {
+            img_free(w->img);
+            w->img = r->img;
+            r->img = NULL;
+            w->rendering = false;
+            if (w->img->nc == 3) {
+                w->lo = 0;
+                w->hi = 255;
+            } else {
+                Err e;
+                if (pctl_img(w->img, 1, 99.9, &w->lo, &w->hi, &e) || !(w->hi > w->lo)) {
+                    w->hi = w->lo + 1;
+                }
+            }
+            w->dirty = true;
+        }
+    }
+}
+
 static void
 ui_op_render(Ui *ui, UiWin *w, const UiArgs *a, bool relative)
 {
-    if (!w || w->kind != UIW_SURFACE) {
-        ui_say(ui, "render: focus a surface window (Surface > Isosurface makes one)");
-        return;
+    if (ui_arg(a, "mode", NULL) || !w || (w->kind != UIW_SURFACE && w->kind != UIW_RENDER)) {
+        if (relative) {
+            ui_say(ui, "orbit: focus a surface or rendering window");
+            return;
+        }
+        if (!ui->vol) {
+            ui_say(ui, "render: no scan loaded");
+            return;
+        }
+        char t[80];
+        snprintf(t, sizeof t, "%d volume rendering %s %s", ++ui->n_results,
+                 ui_arg(a, "mode", "surface"), ui_arg(a, "preset", "skin"));
+        w = ui_win_add(ui, UIW_RENDER, t);
+        if (!w) {
+            return;
+        }
+        snprintf(w->mode, sizeof w->mode, "%s", ui_arg(a, "mode", "surface"));
+        snprintf(w->preset, sizeof w->preset, "%s", ui_arg(a, "preset", "skin"));
+        w->zoom = 1;
+        ui_relayout_now(ui); /* the window needs its size before the render starts */
     }
     if (relative) {
         w->az += ui_arg_num(a, "by-az", 0);
@@ -539,6 +701,9 @@ ui_op_render(Ui *ui, UiWin *w, const UiArgs *a, bool relative)
     }
     w->dirty = true;
     ui_say(ui, "view azimuth %.0f, elevation %.0f, zoom %.2g", w->az, w->el, w->zoom);
+    if (w->kind == UIW_RENDER) {
+        ui_vren_start(ui, w);
+    }
 }
 
 /* ---- plots ---- */
@@ -942,10 +1107,14 @@ ui_op_run(Ui *ui, int op, UiArgs *args)
         ui_op_iso(ui, args);
     } else if (strcmp(name, "render") == 0 || strcmp(name, "orbit") == 0) {
         ui_op_render(ui, w, args, strcmp(name, "orbit") == 0);
-    } else if (strcmp(name, "view_zoom") == 0 && w && w->kind == UIW_SURFACE) {
+    } else if (strcmp(name, "view_zoom") == 0 && w
+               && (w->kind == UIW_SURFACE || w->kind == UIW_RENDER)) {
         w->zoom *= ui_arg_num(args, "factor", 2);
         w->dirty = true;
         ui_say(ui, "zoom %.3g", w->zoom);
+        if (w->kind == UIW_RENDER) {
+            ui_vren_start(ui, w);
+        }
     } else if (strcmp(name, "probe") == 0) {
         ui_op_probe(ui, args);
     } else if (strcmp(name, "profile") == 0) {

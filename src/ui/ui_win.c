@@ -25,6 +25,7 @@ ui_win_add(Ui *ui, UiWinKind kind, const char *title)
     snprintf(w->title, sizeof w->title, "%s", title);
     w->dirty = true;
     w->axis = -1;
+    w->wid = ++ui->next_wid;
     ui->wins[ui->n_wins++] = w;
     ui->focus = ui->n_wins - 1;
     ui->relayout = true;

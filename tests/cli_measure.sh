@@ -1,0 +1,116 @@
+#!/bin/sh
+# Command-line tests of `anamica measure` and `anamica compare`.  Last line: "N passed, N failed".
+B=${1:-build}
+A="$B/anamica"
+S=samples
+T=$(mktemp -d "${TMPDIR:-/tmp}/anamica-cli-measure.XXXXXX")
+trap 'rm -rf "$T"' EXIT
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL cli_measure: $*"; }
+expect() {
+    want=$1; shift
+    "$@" >"$T/out" 2>"$T/err"
+    got=$?
+    if [ "$got" -eq "$want" ]; then ok; else bad "$* -> exit $got, want $want: $(head -c 300 "$T/err")"; fi
+}
+has() {
+    if grep -q -- "$2" "$1"; then ok; else bad "$1 lacks '$2': $(head -c 300 "$1")"; fi
+}
+# num FILE KEY LO HI: the JSON number after "KEY": lies in [LO, HI]
+num() {
+    awk -v k="\"$2\": " -v lo="$3" -v hi="$4" '{ i = index($0, k); if (!i) exit 1;
+        v = substr($0, i + length(k)) + 0; exit !(v >= lo && v <= hi) }' "$1" \
+        && ok || bad "$2 not in $3..$4: $(head -c 300 "$1")"
+}
+
+expect 0 "$A" measure --help
+has "$T/out" "usage: anamica measure area IN"
+expect 2 "$A" measure
+expect 2 "$A" measure frobnicate x
+expect 0 "$A" compare --help
+has "$T/out" "turning-function"
+
+expect 0 "$A" phantom sphere --size 48 -o "$T/sph.nii"
+# area: the spline through a square's corners is 1.525 times the square
+expect 0 "$A" measure area "$T/sph.nii" --bspline '10,10;30,10;30,30;10,30' --json
+num "$T/out" area_px2 609.999999 610.000001
+num "$T/out" area_mm2 609.999999 610.000001
+has "$T/out" '"mask_pixels": '
+expect 1 "$A" measure area "$T/sph.nii" --bspline '0,0;10,10;20,0;10,-10;0,0;-10,10;-20,0;-10,-10'
+has "$T/err" "crosses itself"
+expect 1 "$A" measure area "$T/sph.nii" --bspline '0,0;5,5'
+expect 2 "$A" measure area "$T/sph.nii"
+
+# stacked circles of the sphere (R = 16.8 mm, centre index 23.5): 4/3 pi R^3 = 19861.7
+awk 'BEGIN { R = 16.8; c = 23.5; pi = atan2(0, -1); printf "{\"axis\": \"z\", \"contours\": [";
+    n = 0; for (k = 0; k < 48; k++) { z = k - c; if (R * R - z * z <= 1) continue;
+    r = sqrt(R * R - z * z); printf "%s{\"slice\": %d, \"points\": [", n++ ? ", " : "", k;
+    for (i = 0; i < 16; i++) printf "%s[%.4f, %.4f]", i ? ", " : "", c + r * cos(2 * pi * i / 16),
+    c + r * sin(2 * pi * i / 16); printf "]}" } print "]}" }' >"$T/sph.json"
+expect 0 "$A" measure volume "$T/sph.nii" --contours "$T/sph.json" --json --mesh "$T/sph.ply" \
+    --threshold 0:100
+num "$T/out" volume_mm3 19800 19930
+has "$T/out" '"slices": 34, "first_slice": 7, "last_slice": 40'
+has "$T/out" '"closed": true, "oriented": true, "genus": 0'
+num "$T/out" voxels_in_range 19600 20000
+head -c 3 "$T/sph.ply" | grep -q ply && ok || bad "PLY magic"
+# a gap of 0.5 mm thins the end slabs
+expect 0 "$A" measure volume "$T/sph.nii" --contours "$T/sph.json" --gap 0.5 --json
+has "$T/out" '"thickness_mm": 0.5, "gap_mm": 0.5'
+expect 2 "$A" measure volume "$T/sph.nii" --contours "$T/sph.json" --gap 1
+# broken contour files: named, with the line
+printf '{"contours": [\n{"slice": 3, "points": [[1, 2], [3, 4], [5, 0]]},\n{"slice": 5, "points": [[1, 2], [3, 4], [5, 0]]}]}\n' >"$T/gap.json"
+expect 1 "$A" measure volume "$T/sph.nii" --contours "$T/gap.json"
+has "$T/err" "slice 4 has no contour"
+printf '{"contours": [\n{"slice": 3, "points": [[1, 2], [3 4]]}]}\n' >"$T/bad.json"
+expect 1 "$A" measure volume "$T/sph.nii" --contours "$T/bad.json"
+has "$T/err" "bad.json: line 2: a point is \[x, y\]"
+printf '{"contours": []}' >"$T/empty.json"
+expect 1 "$A" measure volume "$T/sph.nii" --contours "$T/empty.json"
+has "$T/err" "no contours"
+printf '{"axis": "w", "contours": []}' >"$T/axis.json"
+expect 1 "$A" measure volume "$T/sph.nii" --contours "$T/axis.json"
+printf '{"contours": [{"slice": 99, "points": [[1, 2], [3, 4], [5, 0]]}]}' >"$T/out.json"
+expect 1 "$A" measure volume "$T/sph.nii" --contours "$T/out.json"
+has "$T/err" "slice 99 is outside"
+expect 1 "$A" measure volume "$T/sph.nii" --contours "$T/missing.json"
+
+# voxels of the sphere phantom
+expect 0 "$A" measure voxels "$T/sph.nii" --threshold 0:100 --json
+has "$T/out" '"voxels": 19760'
+# distance and angle (the phantom has 1 mm voxels)
+expect 0 "$A" measure distance "$T/sph.nii" --from 0,0,0 --to 3,4,12 --json
+num "$T/out" distance_mm 12.9999999 13.0000001
+expect 0 "$A" measure angle "$T/sph.nii" --at 1,1,1 --a 5,1,1 --b 1,1,-7 --json
+num "$T/out" angle_deg 89.9999999 90.0000001
+expect 1 "$A" measure angle "$T/sph.nii" --at 1,1,1 --a 1,1,1 --b 1,2,1
+expect 2 "$A" measure distance "$T/sph.nii" --from 1,2 --to 3,4,5
+
+# compare: a region against itself is 0, different tissue is not similar
+if [ -f "$S/ch2.nii.gz" ]; then
+    expect 0 "$A" compare "$S/ch2.nii.gz" --roi1 rect:60,80,75,95 --roi2 rect:60,80,75,95 \
+        --index 100 --json
+    num "$T/out" metric 0 0.000001
+    has "$T/out" '"similar": true'
+    # two white-matter patches: similar; white matter against the background: not
+    expect 0 "$A" compare "$S/ch2.nii.gz" --roi1 rect:60,80,75,95 --rect2 100,80,115,95 \
+        --index 100 --json
+    num "$T/out" metric 0.05 0.3
+    expect 0 "$A" compare "$S/ch2.nii.gz" "$S/ch2.nii.gz" --roi1 rect:60,80,75,95 \
+        --roi2 rect:20,20,40,40 --index 100 --json -o "$T/cmp.png"
+    num "$T/out" metric 0.5 1
+    has "$T/out" '"similar": false'
+    head -c 4 "$T/cmp.png" | grep -q PNG && ok || bad "compare plot PNG"
+    # the traced left lateral ventricle (tests/data/meas)
+    expect 0 "$A" measure volume "$S/ch2.nii.gz" --contours tests/data/meas/ch2_ventricle.json \
+        --threshold 0:44.5 --json
+    num "$T/out" volume_mm3 3400 3700
+    num "$T/out" voxels_in_range 3200 3600
+fi
+expect 2 "$A" compare "$T/sph.nii" --roi1 rect:1,1,5,5
+expect 2 "$A" compare "$T/sph.nii" --roi1 box:1,1,5,5 --roi2 rect:1,1,5,5
+expect 1 "$A" compare "$T/sph.nii" --roi1 rect:1,1,5,5 --roi2 circle:500,500,3
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
