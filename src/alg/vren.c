@@ -18,6 +18,7 @@ struct VrenBricks {
     int nb[3];
     float *mn, *mx;        /* nb[0]*nb[1]*nb[2] each */
     float *gx;             /* largest |gradient| (units per mm) the brick's samples can have */
+    float *grad;           /* NULL or 3 per voxel: the central differences in patient units */
 };
 
 typedef struct VCut {
@@ -66,8 +67,8 @@ typedef struct BCtx {
 
 /* |M^-T g| of the central difference at voxel (x, y, z), neighbours clamped
  * (the same differences vren_grad interpolates). */
-static double
-vren_bricks_gvox(const BCtx *c, int x, int y, int z)
+static void
+vren_bricks_gvec(const BCtx *c, int x, int y, int z, float out[3])
 {
     int xm = x > 0 ? x - 1 : 0, xp = x < c->n[0] - 1 ? x + 1 : x;
     int ym = y > 0 ? y - 1 : 0, yp = y < c->n[1] - 1 ? y + 1 : y;
@@ -80,12 +81,18 @@ vren_bricks_gvox(const BCtx *c, int x, int y, int z)
     g[1] = 0.5 * (q[rx + (size_t)yp * c->sy] - q[rx + (size_t)ym * c->sy]);
     size_t rz = (size_t)x + (size_t)y * c->sy;
     g[2] = 0.5 * (q[rz + (size_t)zp * c->sz] - q[rz + (size_t)zm * c->sz]);
-    double s = 0;
     for (int a = 0; a < 3; a++) {
-        double w = c->gm[a][0] * g[0] + c->gm[a][1] * g[1] + c->gm[a][2] * g[2];
-        s += w * w;
+        out[a] = (float)(c->gm[a][0] * g[0] + c->gm[a][1] * g[1] + c->gm[a][2] * g[2]);
     }
-    return sqrt(s);
+}
+
+static double
+vren_bricks_gvox(const BCtx *c, int x, int y, int z)
+{
+    float g[3];
+    vren_bricks_gvec(c, x, y, z, g);
+    /* the stored floats bound what the cached trilinear gradient can reach */
+    return sqrt((double)g[0] * g[0] + (double)g[1] * g[1] + (double)g[2] * g[2]);
 }
 
 /* One z slab of bricks: value min/max over what the cells' samples and
@@ -96,6 +103,18 @@ vren_bricks_slab(BCtx *c, int bz)
 {
     VrenBricks *b = c->b;
     const int *n = c->n;
+    if (b->grad) {
+        int z1 = bz * VREN_BRICK + VREN_BRICK;
+        z1 = z1 > n[2] ? n[2] : z1;
+        for (int z = bz * VREN_BRICK; z < z1; z++) {
+            for (int y = 0; y < n[1]; y++) {
+                float *g = b->grad + 3 * ((size_t)z * c->sz + (size_t)y * c->sy);
+                for (int x = 0; x < n[0]; x++, g += 3) {
+                    vren_bricks_gvec(c, x, y, z, g);
+                }
+            }
+        }
+    }
     for (int by = 0; by < b->nb[1]; by++) {
         for (int bx = 0; bx < b->nb[0]; bx++) {
             /* cells i0 in [8b, 8b + 7] read voxels i0 - 1 .. i0 + 2 */
@@ -160,6 +179,12 @@ static int vren_threads(int want);
 int
 vren_bricks_new(VrenBricks **out, Vol *v, Err *e)
 {
+    return vren_bricks_make(out, v, true, e);
+}
+
+int
+vren_bricks_make(VrenBricks **out, Vol *v, bool grads, Err *e)
+{
     *out = NULL;
     const float *vals = vol_values(v, e);
     if (!vals) {
@@ -191,6 +216,13 @@ vren_bricks_new(VrenBricks **out, Vol *v, Err *e)
         vren_bricks_free(b);
         return ERR_NOMEM;
     }
+    size_t nv = vol_count(v);
+    if (grads && nv <= VREN_GRAD_MAX_BYTES / (3 * sizeof(float))) {
+        Err e2;
+        err_clear(&e2);
+        /* optional: without the memory the gradients are computed per sample */
+        b->grad = alloc_array(nv, 3 * sizeof(float), "volume gradients", &e2);
+    }
     c.b = b;
     c.vals = vals;
     c.sy = (size_t)c.n[0];
@@ -220,6 +252,7 @@ vren_bricks_free(VrenBricks *b)
         alloc_free(b->mn);
         alloc_free(b->mx);
         alloc_free(b->gx);
+        alloc_free(b->grad);
         alloc_free(b);
     }
 }
@@ -446,6 +479,27 @@ vren_grad_in(const VCtx *c, const int i0[3], const double f[3], double gw[3])
     }
 }
 
+/* The cached voxel gradients, trilinear (the same weights as vren_grad). */
+static inline void
+vren_grad_cached(const VCtx *c, const int i0[3], const double f[3], double gw[3])
+{
+    size_t dx = c->n[0] > 1 ? 3 : 0, dy = c->n[1] > 1 ? 3 * c->sy : 0;
+    size_t dz = c->n[2] > 1 ? 3 * c->sz : 0;
+    const float *q = c->br->grad + 3 * ((size_t)i0[0] + (size_t)i0[1] * c->sy +
+                                        (size_t)i0[2] * c->sz);
+    double fx = f[0], fy = f[1], fz = f[2];
+    for (int a = 0; a < 3; a++) {
+        const float *r = q + a;
+        double c00 = r[0] + fx * (r[dx] - r[0]);
+        double c10 = r[dy] + fx * (r[dy + dx] - r[dy]);
+        double c01 = r[dz] + fx * (r[dz + dx] - r[dz]);
+        double c11 = r[dz + dy] + fx * (r[dz + dy + dx] - r[dz + dy]);
+        double c0 = c00 + fy * (c10 - c00);
+        double c1 = c01 + fy * (c11 - c01);
+        gw[a] = c0 + fz * (c1 - c0);
+    }
+}
+
 /* --- one ray ------------------------------------------------------------------ */
 
 static inline int
@@ -657,7 +711,9 @@ vren_ray(const VCtx *c, double px, double py, float *pix, float *dep)
                 continue;
             }
             double gw[3];
-            if (i0[0] >= 1 && i0[0] + 2 < c->n[0] && i0[1] >= 1 && i0[1] + 2 < c->n[1] &&
+            if (c->br->grad) {
+                vren_grad_cached(c, i0, fr, gw);
+            } else if (i0[0] >= 1 && i0[0] + 2 < c->n[0] && i0[1] >= 1 && i0[1] + 2 < c->n[1] &&
                 i0[2] >= 1 && i0[2] + 2 < c->n[2]) {
                 vren_grad_in(c, i0, fr, gw);
             } else {
@@ -917,7 +973,8 @@ vren_render(Img **img, Img **depth, Vol *v, const VrenOpts *o, Progress *pg, Err
     VrenBricks *own = NULL;
     c.br = o->bricks;
     if (!c.br) {
-        if ((rc = vren_bricks_new(&own, v, e))) {
+        /* for one frame: no gradient cache (its pass costs more than it saves) */
+        if ((rc = vren_bricks_make(&own, v, false, e))) {
             return rc;
         }
         c.br = own;

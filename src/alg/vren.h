@@ -45,6 +45,7 @@
 
 #define VREN_BRICK 8
 #define VREN_CUTS_MAX 64
+#define VREN_GRAD_MAX_BYTES ((size_t)512 << 20)
 /* Most samples per ray (a smaller step is refused). */
 #define VREN_SAMPLES_MAX 1000000
 
@@ -65,7 +66,13 @@ int vren_cut_box(VrenCut *c, const double centre[3], const double axes[3][3],
 /* Min/max bricks of a volume, independent of the transfer function: make
  * once per volume and pass in VrenOpts.bricks to save the pass per frame. */
 typedef struct VrenBricks VrenBricks;
+/* Also caches the voxel gradients (3 floats a voxel, when that is at most
+ * VREN_GRAD_MAX_BYTES and the memory is there): the rendering then
+ * interpolates them instead of 32 voxels per shaded sample.  Made in
+ * parallel (all cores). */
 int vren_bricks_new(VrenBricks **out, Vol *v, Err *e);
+/* grads false: no gradient cache (the per-sample path; tests). */
+int vren_bricks_make(VrenBricks **out, Vol *v, bool grads, Err *e);
 void vren_bricks_free(VrenBricks *b);
 
 typedef struct VrenOpts {
