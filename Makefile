@@ -140,3 +140,10 @@ clean:
 FUZZ_SECONDS ?= 60
 fuzz:
 	@sh tests/fuzz/run.sh $(FUZZ_SECONDS)
+
+# make charts: speed-against-error charts into doc/charts/ (doc/accuracy.md)
+$(BUILD)/charts_run: tests/charts/charts.c $(LIBA)
+	$(CC) $(CPPFLAGS) -Isrc $(CFLAGS) $(PKG_CFLAGS) -o $@ $< $(LIBA) $(LDFLAGS) $(LDLIBS)
+.PHONY: charts
+charts: $(BUILD)/charts_run
+	@sh tests/charts/run.sh $(BUILD)

@@ -388,8 +388,9 @@ cancel_and_errors(void)
     T_CHECK(im == NULL && dp == NULL);
     progress_init(&pg, 0);
     T_EQ(vren_render(&im, &dp, v, &o, &pg, &e), ERR_OK);
-    T_EQ(atomic_load(&pg.done), 2);
-    T_EQ(atomic_load(&pg.total), 2);
+    /* 32 x 32 pixels: four 16 x 16 tiles */
+    T_EQ(atomic_load(&pg.done), 4);
+    T_EQ(atomic_load(&pg.total), 4);
     img_free(im);
     img_free(dp);
     o.step = -1;

@@ -12,6 +12,17 @@ static const float TF_VESSEL_RGB[3] = {220, 60, 50};
 static const float TF_BRAIN_RGB[3] = {230, 200, 190};
 static const float TF_WHITE_RGB[3] = {245, 240, 225};
 
+#ifndef BRAIN_A
+#define BRAIN_A 0.14
+#define BRAIN_B 0.31
+#define BRAIN_C 0.43
+#define BRAIN_D 0.50
+#define BRAIN_OB 0.1
+#define BRAIN_OC 0.3
+#define BRAIN_GR 0.04
+#define BRAIN_GM 0.12
+#endif
+
 static void
 tf_init(Tf *tf, TfMode mode, double lo, double hi)
 {
@@ -85,13 +96,17 @@ tf_preset(Tf *tf, const char *name, bool ct, double vmin, double vmax, Err *e)
             tf_add(tf, 60, 1.0, 0.0, TF_WHITE_RGB);
             tf->grad_ref = 10;
         } else {
-            /* ch2: CSF/skull dark, grey matter ~0.45 vmax, white matter ~0.65 vmax */
+            /* ch2 (T1, max 254): CSF ~30 (0.12 vmax), grey matter ~80 (0.31),
+             * white matter ~110 (0.43), scalp fat 130..250 (0.5..1): the
+             * scalp range is transparent, and the ceiling on |g| hides the
+             * steep air-scalp and scalp-skull edges that cross the brain range */
             tf_init(tf, TF_TRANSPARENT, lo0, m);
-            tf_add(tf, 0.30 * m, 1.0, 0.0, TF_BRAIN_RGB);
-            tf_add(tf, 0.45 * m, 1.0, 0.12, TF_BRAIN_RGB);
-            tf_add(tf, 0.65 * m, 1.0, 0.5, TF_WHITE_RGB);
-            tf_add(tf, 0.80 * m, 1.0, 0.0, TF_WHITE_RGB);
-            tf->grad_ref = 0.06 * m;
+            tf_add(tf, BRAIN_A * m, 1.0, 0.0, TF_BRAIN_RGB);
+            tf_add(tf, BRAIN_B * m, 1.0, BRAIN_OB, TF_BRAIN_RGB);
+            tf_add(tf, BRAIN_C * m, 1.0, BRAIN_OC, TF_WHITE_RGB);
+            tf_add(tf, BRAIN_D * m, 1.0, 0.0, TF_WHITE_RGB);
+            tf->grad_ref = BRAIN_GR * m;
+            tf->grad_max = BRAIN_GM * m;
         }
     } else {
         return err_set(e, ERR_USAGE, "unknown preset '%s' (bone, skin, vessels, brain)", name);
@@ -118,6 +133,10 @@ tf_check(const Tf *tf, Err *e)
     if (tf->mode == TF_TRANSPARENT && !(tf->grad_ref > 0 && isfinite(tf->grad_ref))) {
         return err_set(e, ERR_RANGE, "transfer function: gradient reference %g must be > 0",
                        tf->grad_ref);
+    }
+    if (tf->mode == TF_TRANSPARENT && !(tf->grad_max >= 0 && isfinite(tf->grad_max))) {
+        return err_set(e, ERR_RANGE, "transfer function: gradient ceiling %g must be >= 0"
+                       " (0: none)", tf->grad_max);
     }
     for (int i = 0; i < tf->n; i++) {
         const TfTissue *t = &tf->t[i];
@@ -174,7 +193,12 @@ tf_classify(const Tf *tf, double f, double g, float rgb[3])
         double op = a->opacity + u * (b->opacity - a->opacity);
         memcpy(rgb, u < 0.5 ? a->rgb : b->rgb, 3 * sizeof *rgb);
         double gw = g / tf->grad_ref;
-        return op * (gw < 1 ? gw : 1);
+        op *= gw < 1 ? gw : 1;
+        if (tf->grad_max > 0) {
+            double hw = 2.0 - 2.0 * g / tf->grad_max;
+            op *= hw < 0 ? 0 : (hw > 1 ? 1 : hw);
+        }
+        return op;
     }
     return 0.0;
 }

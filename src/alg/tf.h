@@ -12,7 +12,8 @@
  *   transparent   Levoy's region boundaries: tissues sorted by value, the
  *                 opacity interpolated linearly between neighbouring tissue
  *                 values (0 below the first and above the last), times
- *                 min(1, |g| / grad_ref), so only boundaries show.
+ *                 min(1, |g| / grad_ref), so only boundaries show; with
+ *                 grad_max > 0 also times clamp(2 - 2 |g| / grad_max, 0, 1).
  *   mip           not classified: lo..hi only window the display.
  * The colour of a sample is the colour of the tissue whose value is nearest
  * (surface: the most opaque contributor).  lo, hi also give the grey of
@@ -41,6 +42,9 @@ typedef struct Tf {
     int n;
     TfTissue t[TF_TISSUES_MAX];
     double grad_ref;   /* transparent: |g| (units/mm) that gives full opacity; > 0 */
+    double grad_max;   /* transparent: 0, or the |g| above which nothing shows (the
+                        * opacity falls linearly from grad_max / 2): hides the
+                        * steep air-skin edge while soft tissue boundaries show */
     double lo, hi;     /* display window (mip; cut walls) */
 } Tf;
 

@@ -48,7 +48,7 @@ typedef struct VCtx {
     uint8_t *active;       /* per brick (not mip) */
     float *bgmax;          /* per brick: gradient magnitude bound */
     Img *img, *depth;
-    int nbands, band_rows;
+    int nbands, band_rows, ntx;   /* tiles: count, side (pixels), per row */
     atomic_int next;
     atomic_bool stop;
     Progress *pg;
@@ -761,18 +761,23 @@ vren_ray(const VCtx *c, double px, double py, float *pix, float *dep)
 
 /* --- threads ------------------------------------------------------------------ */
 
+/* One tile of band_rows x band_rows pixels (tiles, not rows: neighbouring
+ * rays reuse the cache lines of the voxels and gradients they read). */
 static void
 vren_band(VCtx *c, int band)
 {
     int k = c->o->preview;
     int w = c->img->w, h = c->img->h;
-    int y0 = band * c->band_rows, y1 = y0 + c->band_rows;
+    int ts = c->band_rows;
+    int y0 = band / c->ntx * ts, y1 = y0 + ts;
+    int x0 = band % c->ntx * ts, x1 = x0 + ts;
     y1 = y1 > h ? h : y1;
+    x1 = x1 > w ? w : x1;
     int nc = c->img->nc;
     for (int y = y0; y < y1; y += k) {
-        for (int x = 0; x < w; x += k) {
+        for (int x = x0; x < x1; x += k) {
             float pix[3], dep;
-            int bw = x + k > w ? w - x : k, bh = y + k > y1 ? y1 - y : k;
+            int bw = x + k > x1 ? x1 - x : k, bh = y + k > y1 ? y1 - y : k;
             vren_ray(c, x + 0.5 * bw, y + 0.5 * bh, pix, &dep);
             for (int yy = y; yy < y + bh; yy++) {
                 for (int xx = x; xx < x + bw; xx++) {
@@ -1037,7 +1042,8 @@ vren_render(Img **img, Img **depth, Vol *v, const VrenOpts *o, Progress *pg, Err
     c.img = im;
     c.depth = dp;
     c.band_rows = o->preview * ((16 + o->preview - 1) / o->preview);
-    c.nbands = (o->view.h + c.band_rows - 1) / c.band_rows;
+    c.ntx = (o->view.w + c.band_rows - 1) / c.band_rows;
+    c.nbands = c.ntx * ((o->view.h + c.band_rows - 1) / c.band_rows);
     if (pg) {
         /* not progress_init: that would clear a cancel already asked for */
         atomic_store(&pg->done, 0);

@@ -1,0 +1,139 @@
+"""Peer timing for tests/bench/run_vren.sh: VTK's vtkFixedPointVolumeRayCastMapper
+(CPU ray casting) in an offscreen render window of the same size (run under
+xvfb-run -a), the same view as bench_vren (az 0 el 0: the eye anterior, up
+superior, orthographic, the volume's bounding sphere filling the window),
+sample distance 1 mm, and transfer functions like anamica's presets:
+  skin     surface: opacity stepping up at the isovalue (0.16 max) over 2
+           units, Phong shading on (VTK has no Levoy isovalue-contour mode);
+  brain    transparent: anamica's region-boundary tissue opacities, times a
+           gradient-opacity ramp up to anamica's grad_ref, shading on;
+  vessels  maximum intensity projection.
+Usage: peer_vren.py FILE NAME PRESET THREADS [REPS] [OUT.png]
+Prints "vren-PRESET NAME THREADS MEDIAN_MS vtk" or "vren-PRESET NAME THREADS
+- skipped: why"."""
+import math
+import sys
+import time
+
+
+def tissues(preset, m):
+    """anamica's MRI presets (src/alg/tf.c) as (value, opacity) lists, m = max."""
+    if preset == "brain":
+        return [(0.14 * m, 0.0), (0.31 * m, 0.25), (0.45 * m, 0.6), (0.52 * m, 0.0)]
+    return [(0.16 * m, 1.0)]
+
+
+def main(a):
+    path, name, preset, th = a[0], a[1], a[2], int(a[3])
+    reps = int(a[4]) if len(a) > 4 else 7
+    out = a[5] if len(a) > 5 else None
+    tag = "vren-%s %s %d" % (preset, name, th)
+    try:
+        import numpy as np
+        import nibabel as nib
+        import vtk
+        from vtk.util import numpy_support
+    except ImportError as e:
+        print("%s - skipped: %s" % (tag, e))
+        return
+    img = nib.load(path)
+    arr = np.asarray(img.dataobj)
+    if arr.ndim > 3:
+        arr = arr[..., 0]
+    arr = np.ascontiguousarray(arr.astype(np.float32 if arr.dtype.kind == "f" else arr.dtype))
+    if arr.dtype not in (np.uint8, np.int16, np.uint16, np.float32):
+        arr = arr.astype(np.float32)
+    sp = [float(s) for s in img.header.get_zooms()[:3]]
+    m = float(arr.max())
+    im = vtk.vtkImageData()
+    im.SetDimensions(*arr.shape)
+    im.SetSpacing(*sp)
+    # x fastest in VTK: the numpy array in Fortran order
+    flat = numpy_support.numpy_to_vtk(arr.ravel(order="F"), deep=True)
+    im.GetPointData().SetScalars(flat)
+    mp = vtk.vtkFixedPointVolumeRayCastMapper()
+    mp.SetInputData(im)
+    mp.SetNumberOfThreads(th)
+    mp.AutoAdjustSampleDistancesOff()
+    mp.SetSampleDistance(min(sp))
+    mp.SetInteractiveSampleDistance(min(sp))
+    prop = vtk.vtkVolumeProperty()
+    prop.SetInterpolationTypeToLinear()
+    col = vtk.vtkColorTransferFunction()
+    op = vtk.vtkPiecewiseFunction()
+    if preset == "vessels":
+        mp.SetBlendModeToMaximumIntensity()
+        col.AddRGBPoint(0.3 * m, 0, 0, 0)
+        col.AddRGBPoint(0.8 * m, 1, 1, 1)
+        op.AddPoint(0, 1.0)
+        op.AddPoint(m, 1.0)
+    elif preset == "brain":
+        for v, o in tissues(preset, m):
+            op.AddPoint(v, o)
+        col.AddRGBPoint(0.3 * m, 230 / 255.0, 200 / 255.0, 190 / 255.0)
+        col.AddRGBPoint(0.45 * m, 245 / 255.0, 240 / 255.0, 225 / 255.0)
+        g = vtk.vtkPiecewiseFunction()
+        g.AddPoint(0, 0.0)
+        g.AddPoint(0.06 * m, 1.0)
+        g.AddPoint(0.25 * m, 1.0)
+        g.AddPoint(0.4 * m, 0.0)
+        prop.SetGradientOpacity(g)
+        prop.ShadeOn()
+    else:
+        v = 0.16 * m
+        op.AddPoint(v - 2, 0.0)
+        op.AddPoint(v, 1.0)
+        op.AddPoint(m, 1.0)
+        col.AddRGBPoint(0, 225 / 255.0, 180 / 255.0, 150 / 255.0)
+        prop.ShadeOn()
+    prop.SetColor(col)
+    prop.SetScalarOpacity(op)
+    prop.SetAmbient(0.15)
+    prop.SetDiffuse(0.75)
+    prop.SetSpecular(0.25)
+    prop.SetSpecularPower(24)
+    vol = vtk.vtkVolume()
+    vol.SetMapper(mp)
+    vol.SetProperty(prop)
+    ren = vtk.vtkRenderer()
+    ren.AddVolume(vol)
+    ren.SetBackground(0, 0, 0)
+    win = vtk.vtkRenderWindow()
+    win.SetOffScreenRendering(1)
+    w = 512
+    win.SetSize(w, w)
+    win.AddRenderer(ren)
+    # the footprint [-0.5, n - 0.5] voxels, as anamica's scene box
+    lo = [-0.5 * s for s in sp]
+    hi = [(n - 0.5) * s for n, s in zip(arr.shape, sp)]
+    c = [(l + h) / 2 for l, h in zip(lo, hi)]
+    r = 0.5 * math.sqrt(sum((h - l) ** 2 for l, h in zip(lo, hi)))
+    cam = ren.GetActiveCamera()
+    cam.ParallelProjectionOn()
+    cam.SetFocalPoint(*c)
+    cam.SetPosition(c[0], c[1] + 4 * r, c[2])
+    cam.SetViewUp(0, 0, 1)
+    cam.SetParallelScale(r)
+    cam.SetClippingRange(r, 8 * r)
+    win.Render()
+    ts = []
+    for k in range(reps):
+        # a tiny change of view so that every render casts all rays again
+        cam.Azimuth(1e-4 if k % 2 else -1e-4)
+        t0 = time.perf_counter()
+        win.Render()
+        ts.append((time.perf_counter() - t0) * 1e3)
+    ts.sort()
+    print("%s %.2f vtk" % (tag, ts[len(ts) // 2]))
+    if out:
+        w2i = vtk.vtkWindowToImageFilter()
+        w2i.SetInput(win)
+        w2i.Update()
+        pw = vtk.vtkPNGWriter()
+        pw.SetFileName(out)
+        pw.SetInputConnection(w2i.GetOutputPort())
+        pw.Write()
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
