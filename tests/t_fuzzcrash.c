@@ -1,10 +1,12 @@
-/* Hostile input (issue 9): inputs found by the libFuzzer targets in
- * tests/fuzz/ that crashed a reader or parser, kept in tests/data/fuzzcrash/
- * and fed through the same entry point (each must now fail with a clean
- * message or read safely), and the resource limits: volumes over the memory
- * limit refused before allocating, compressed streams bounded by the size
- * the header promises.  Limits of the calc and menu parsers (depth, length)
- * are tested in t_calc.c and t_menu.c. */
+/* Hostile input (issue 9).  Resource limits: volumes over the memory limit
+ * refused before allocating, compressed streams bounded by the size the
+ * header promises (limits of the calc and menu parsers, depth and length,
+ * are tested in t_calc.c and t_menu.c).  The seed corpora of the libFuzzer
+ * targets (tests/fuzz/corpus/) cut and mutated here, so make check fuzzes a
+ * little without clang.  Inputs that crashed a libFuzzer target go to
+ * tests/data/fuzzcrash/TARGET/ and are fed through the same entry point by
+ * kept_crash_inputs_fail_cleanly (none so far: 2 x ~7 minutes per target
+ * found no crash). */
 #include <dirent.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -368,6 +370,47 @@ corpus_npy_cut_and_mutated(void)
     fuzzcrash_corpus("npy", ".npy", fuzzcrash_npy);
 }
 
+/* Every kept crash input (tests/data/fuzzcrash/TARGET/FILE) through the
+ * reader its target fuzzes: read, or refused with a message naming it. */
+static void
+kept_crash_inputs_fail_cleanly(void)
+{
+    static const struct {
+        const char *dir, *suffix;
+        FuzzcrashRead rd;
+    } tg[] = {
+        { "nii", ".nii", fuzzcrash_nii }, { "mha", ".mha", fuzzcrash_mha },
+        { "dcm", ".dcm", dcm_read_file }, { "png", ".png", img2d_read },
+        { "npy", ".npy", fuzzcrash_npy },
+    };
+    static uint8_t buf[1 << 16];
+    FuzzcrashTally t = { 0 };
+    for (size_t k = 0; k < sizeof tg / sizeof tg[0]; k++) {
+        char dir[256];
+        snprintf(dir, sizeof dir, "tests/data/fuzzcrash/%s", tg[k].dir);
+        DIR *dp = opendir(dir);
+        for (struct dirent *de; dp && (de = readdir(dp)) != NULL;) {
+            char f[1024];
+            snprintf(f, sizeof f, "%s/%s", dir, de->d_name);
+            FILE *fp = de->d_name[0] == '.' ? NULL : fopen(f, "rb");
+            if (fp) {
+                size_t n = fread(buf, 1, sizeof buf, fp);
+                fclose(fp);
+                fuzzcrash_one(&t, tg[k].rd, tg[k].suffix, buf, n, f);
+            }
+        }
+        if (dp) {
+            closedir(dp);
+        }
+    }
+    if (t.reads == 0) {
+        t_skip("no kept crash inputs in tests/data/fuzzcrash");
+        return;
+    }
+    T_STREQ(t.first, "");
+    T_EQ(t.bad, 0);
+}
+
 void t_fuzzcrash(void);
 
 void
@@ -381,4 +424,5 @@ t_fuzzcrash(void)
     T_RUN(corpus_dcm_cut_and_mutated);
     T_RUN(corpus_png_cut_and_mutated);
     T_RUN(corpus_npy_cut_and_mutated);
+    T_RUN(kept_crash_inputs_fail_cleanly);
 }

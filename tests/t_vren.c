@@ -434,11 +434,97 @@ tf_levoy(void)
     }
     T_EQ(tf_preset(&tf, "liver", true, 0, 1, &e), ERR_USAGE);
     tf_preset(&tf, "brain", false, 0, 200, &e);
-    /* transparent: linear between tissues, times min(1, |g| / grad_ref) */
-    double f = 0.55 * 200;   /* halfway between 0.45 (0.12) and 0.65 (0.5) */
-    T_NEAR(tf_classify(&tf, f, 1e9, rgb), 0.31, 1e-9);
-    T_NEAR(tf_classify(&tf, f, 0.5 * tf.grad_ref, rgb), 0.155, 1e-9);
+    /* transparent: linear between tissues, times min(1, |g| / grad_ref), times
+     * the ceiling clamp(2 - 2 |g| / grad_max, 0, 1); MRI brain at vmax 200:
+     * tissues 56 (0), 70 (0.35), 82 (0.35), 92 (0), grad_ref 8, grad_max 24 */
+    T_NEAR(tf.grad_ref, 8, 1e-12);
+    T_NEAR(tf.grad_max, 24, 1e-12);
+    double f = 63;           /* halfway between 56 (0) and 70 (0.35) */
+    T_NEAR(tf_classify(&tf, f, 12, rgb), 0.175, 1e-9);
+    T_NEAR(tf_classify(&tf, f, 0.5 * tf.grad_ref, rgb), 0.0875, 1e-9);
+    T_NEAR(tf_classify(&tf, f, 18, rgb), 0.0875, 1e-9);
+    T_NEAR(tf_classify(&tf, f, 1e9, rgb), 0, 0);
+    T_NEAR(tf_classify(&tf, 76, 12, rgb), 0.35, 1e-9);
+    T_NEAR(tf_classify(&tf, 100, 12, rgb), 0, 0);   /* the scalp range */
     T_NEAR(tf_classify(&tf, f, 0, rgb), 0, 0);
+    tf.grad_max = -1;
+    T_EQ(tf_check(&tf, &e), ERR_RANGE);
+}
+
+/* Largest difference of two images of the same size (inf when not). */
+static double
+vren_maxdiff(const Img *a, const Img *b)
+{
+    if (!a || !b || a->w != b->w || a->h != b->h || a->nc != b->nc) {
+        return INFINITY;
+    }
+    double m = 0;
+    for (size_t i = 0; i < (size_t)a->w * (size_t)a->h * (size_t)a->nc; i++) {
+        double d = fabs((double)a->data[i] - (double)b->data[i]);
+        m = d > m ? d : m;
+    }
+    return m;
+}
+
+/* The per-volume bricks with the gradient cache: skipping (brick jumps and
+ * the active-brick hull clip) on/off and 1 vs 3 threads identical, on tiles
+ * that do not divide the picture; the cached gradients within 0.5 grey of
+ * the per-sample ones. */
+static void
+cached_bricks_exact(void)
+{
+    Err e;
+    err_clear(&e);
+    Vol *v = NULL;
+    T_EQ(phantom_make(&v, PHANTOM_SHEPP_LOGAN, 40, 1.0, NULL, &e), ERR_OK);
+    VrenBricks *bg = NULL, *bn = NULL;
+    T_EQ(vren_bricks_new(&bg, v, &e), ERR_OK);
+    T_EQ(vren_bricks_make(&bn, v, false, &e), ERR_OK);
+    VrenOpts o;
+    vren_opts_default(&o);
+    o.view.w = 37;
+    o.view.h = 29;
+    o.view.az = 35;
+    o.view.el = -25;
+    for (int m = 0; m < 2; m++) {
+        if (m == 0) {
+            tf_surface(&o.tf, 0.25, 1.5, 1.0, T_WHITE);
+        } else {
+            T_EQ(tf_preset(&o.tf, "brain", false, 0, 1, &e), ERR_OK);
+        }
+        Img *a = NULL, *b = NULL, *c = NULL, *d = NULL, *f = NULL;
+        o.bricks = bg;
+        o.threads = 1;
+        o.no_skip = false;
+        T_EQ(vren_render(&a, NULL, v, &o, NULL, &e), ERR_OK);
+        o.no_skip = true;
+        T_EQ(vren_render(&b, NULL, v, &o, NULL, &e), ERR_OK);
+        o.no_skip = false;
+        o.threads = 3;
+        T_EQ(vren_render(&c, NULL, v, &o, NULL, &e), ERR_OK);
+        o.bricks = bn;
+        T_EQ(vren_render(&d, NULL, v, &o, NULL, &e), ERR_OK);
+        o.bricks = NULL;
+        T_EQ(vren_render(&f, NULL, v, &o, NULL, &e), ERR_OK);
+        T_CHECK(img_same(a, b));
+        T_CHECK(img_same(a, c));
+        T_CHECK(img_same(d, f));
+        T_CHECK(vren_maxdiff(a, d) < 0.5);
+        /* something is drawn: not all background */
+        double sum = 0;
+        for (size_t i = 0; a && i < (size_t)a->w * (size_t)a->h * 3; i++) {
+            sum += a->data[i];
+        }
+        T_CHECK(sum > 1000);
+        img_free(a);
+        img_free(b);
+        img_free(c);
+        img_free(d);
+        img_free(f);
+    }
+    vren_bricks_free(bg);
+    vren_bricks_free(bn);
+    vol_unref(v);
 }
 
 void t_vren(void);
@@ -453,4 +539,5 @@ t_vren(void)
     T_RUN(skip_and_threads_exact);
     T_RUN(cut_blocks);
     T_RUN(cancel_and_errors);
+    T_RUN(cached_bricks_exact);
 }

@@ -108,4 +108,27 @@ grep -q "anamica filter samples/ch2.nii.gz --axis coronal --index 110 --op gauss
     && ok || bad "journal lacks the filter command: $(cat "$T/journal.txt")"
 grep -q "anamica slice samples/ch2.nii.gz --axis coronal --index 110 .* -o view.png" "$T/journal.txt" \
     && ok || bad "journal lacks the save command"
+# a second session: points, a distance, an oblique section, a curved section
+tmux kill-session -t "$S" 2>/dev/null
+tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$A view samples/ch2.nii.gz --graphics none; sleep 30"
+check "axial 90/180"
+keys Enter
+check "point 1 placed"
+keys S-Right            # shift: ten pixels
+keys Enter
+check "point 2 placed"
+keys F10 m d
+check "distance 10.00 mm"
+keys F10 m r
+check "area: place 3 or more points"
+keys F10 c o
+check "Oblique section"
+keys Enter
+check "─ [0-9]* section"
+keys Tab
+keys F10 c c
+check "Curved section"
+keys Enter
+check "curved section: place 2 or more points\|─ [0-9]* section_curve"
+keys q
 echo "$pass passed, $fail failed"

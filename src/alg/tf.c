@@ -12,16 +12,10 @@ static const float TF_VESSEL_RGB[3] = {220, 60, 50};
 static const float TF_BRAIN_RGB[3] = {230, 200, 190};
 static const float TF_WHITE_RGB[3] = {245, 240, 225};
 
-#ifndef BRAIN_A
-#define BRAIN_A 0.14
-#define BRAIN_B 0.31
-#define BRAIN_C 0.43
-#define BRAIN_D 0.50
-#define BRAIN_OB 0.1
-#define BRAIN_OC 0.3
-#define BRAIN_GR 0.04
-#define BRAIN_GM 0.12
-#endif
+/* MRI brain preset (fractions of vmax; chosen by looking at ch2, doc/vren.md) */
+static const double TF_BRAIN_V[4] = { 0.28, 0.35, 0.41, 0.46 };
+static const double TF_BRAIN_OP = 0.35;
+static const double TF_BRAIN_GREF = 0.04, TF_BRAIN_GMAX = 0.12;
 
 static void
 tf_init(Tf *tf, TfMode mode, double lo, double hi)
@@ -98,15 +92,16 @@ tf_preset(Tf *tf, const char *name, bool ct, double vmin, double vmax, Err *e)
         } else {
             /* ch2 (T1, max 254): CSF ~30 (0.12 vmax), grey matter ~80 (0.31),
              * white matter ~110 (0.43), scalp fat 130..250 (0.5..1): the
-             * scalp range is transparent, and the ceiling on |g| hides the
-             * steep air-scalp and scalp-skull edges that cross the brain range */
+             * grey/white boundary range shows, the scalp range is
+             * transparent, and the ceiling on |g| hides the steep air-scalp
+             * and scalp-skull edges that cross the boundary range */
             tf_init(tf, TF_TRANSPARENT, lo0, m);
-            tf_add(tf, BRAIN_A * m, 1.0, 0.0, TF_BRAIN_RGB);
-            tf_add(tf, BRAIN_B * m, 1.0, BRAIN_OB, TF_BRAIN_RGB);
-            tf_add(tf, BRAIN_C * m, 1.0, BRAIN_OC, TF_WHITE_RGB);
-            tf_add(tf, BRAIN_D * m, 1.0, 0.0, TF_WHITE_RGB);
-            tf->grad_ref = BRAIN_GR * m;
-            tf->grad_max = BRAIN_GM * m;
+            tf_add(tf, TF_BRAIN_V[0] * m, 1.0, 0.0, TF_BRAIN_RGB);
+            tf_add(tf, TF_BRAIN_V[1] * m, 1.0, TF_BRAIN_OP, TF_BRAIN_RGB);
+            tf_add(tf, TF_BRAIN_V[2] * m, 1.0, TF_BRAIN_OP, TF_WHITE_RGB);
+            tf_add(tf, TF_BRAIN_V[3] * m, 1.0, 0.0, TF_WHITE_RGB);
+            tf->grad_ref = TF_BRAIN_GREF * m;
+            tf->grad_max = TF_BRAIN_GMAX * m;
         }
     } else {
         return err_set(e, ERR_USAGE, "unknown preset '%s' (bone, skin, vessels, brain)", name);

@@ -104,6 +104,18 @@ static const MenuOpField f_orbit[] = {
     NUM("by-az", -180, 180, false, "15", "turn the view about the vertical axis (degrees)"),
     NUM("by-el", -90, 90, false, "0", "tilt the view up (+) or down (degrees)"),
 };
+static const MenuOpField f_section[] = {
+    TXT("normal", "0,0.5,1", "NX,NY,NZ: the plane's normal (patient RAS) through the crosshair"),
+    TXT("angles", NULL, "A1,A2,B1,B2: template and plane angles instead (doc/sections.md)"),
+    NUM("spacing", 0, 20, false, NULL, "mm per pixel (empty: the finest voxel spacing)"),
+};
+static const MenuOpField f_section_curve[] = {
+    NUM("depth", 0, 1000, false, NULL, "mm swept across the slice (empty: the whole volume)"),
+};
+static const MenuOpField f_cutout[] = {
+    NUM("level", -HUGE_MM, HUGE_MM, false, NULL, "the skin's iso value (empty: from the histogram)"),
+    TXT("normal", "0,1,0", "NX,NY,NZ: what lies in front of the plane through the crosshair goes"),
+};
 static const MenuOpField f_render[] = {
     CHO("view", "front|back|left|right|top|bottom", "front", "the side seen"),
     CHO("mode", "surface|transparent|mip", "surface",
@@ -142,6 +154,15 @@ const MenuOp optable_ops[] = {
 
     { "iso", "isosurface (marching cubes) of the volume", f_iso, N(f_iso) },
     { "render", "view of the surface or volume rendering", f_render, N(f_render) },
+    { "section", "an oblique plane through the crosshair, as an image", f_section,
+      N(f_section) },
+    { "section_curve", "a curved section through the points placed on a slice", f_section_curve,
+      N(f_section_curve) },
+    { "cutout", "the skin with the part in front of a plane removed, the section on the cut",
+      f_cutout, N(f_cutout) },
+    { "measure_distance", "distance in mm between the last two points placed", NULL, 0 },
+    { "measure_angle", "angle at the middle one of the last three points placed", NULL, 0 },
+    { "measure_area", "area in mm2 of the closed B-spline through the points placed", NULL, 0 },
     { "orbit", "turn the view of a surface or rendering by some degrees", f_orbit, N(f_orbit) },
 
     { "jobs", "show the job list", NULL, 0 },

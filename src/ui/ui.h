@@ -69,6 +69,8 @@ typedef struct Ui {
     struct Sched *sched;     /* owned: the job scheduler */
     int jobs_win;            /* index of the job list window, -1 when closed */
     double picks[64][2];     /* points placed with Enter, image pixels of the focused window */
+    double picks_ras[64][3]; /* the same points in the patient (RAS mm), when known */
+    bool picks_has_ras[64];
     int n_picks;
     int n_results;           /* numbering of result windows */
     int next_wid;

@@ -9,11 +9,14 @@
 #include <string.h>
 
 #include "../alg/calc.h"
+#include "../alg/csection.h"
+#include "../alg/cutout.h"
 #include "../alg/filt.h"
 #include "../alg/hist.h"
 #include "../alg/histeq.h"
 #include "../alg/iso.h"
 #include "../alg/iwin.h"
+#include "../alg/meas.h"
 #include "../alg/meshm.h"
 #include "../alg/rast.h"
 #include "../alg/tf.h"
@@ -22,6 +25,7 @@
 #include "../alg/pctl.h"
 #include "../alg/probe.h"
 #include "../alg/roi.h"
+#include "../alg/section.h"
 #include "../alg/rot.h"
 #include "../alg/zoom.h"
 #include "../core/orient.h"
@@ -392,6 +396,242 @@ ui_jobs_collect(Ui *ui)
         job_unref(j);
     }
     ui->full_redraw = true;
+}
+
+/* ---- jobs over the volume that give an image: sections, cut-outs ---- */
+
+typedef struct UiVolJob {
+    Vol *vol;               /* a reference of its own */
+    char op[24];
+    UiArgs args;
+    double p[3];            /* the crosshair, patient mm */
+    Img *slice;             /* section_curve: the slice the points were placed on */
+    double xy[128];
+    int n;
+    char title[80], source[160];
+} UiVolJob;
+
+static void
+ui_vol_job_free(void *p)
+{
+    UiVolJob *j = p;
+    if (j) {
+        vol_unref(j->vol);
+        img_free(j->slice);
+        free(j);
+    }
+}
+
+static bool
+ui_vec3(const char *s, double v[3])
+{
+    return s && sscanf(s, "%lf,%lf,%lf", &v[0], &v[1], &v[2]) == 3;
+}
+
+static int
+ui_vol_job_run(void **out, void *ctx, Progress *pg, Err *e)
+{
+    UiVolJob *j = ctx;
+    Img *r = NULL;
+    int rc = ERR_OK;
+    if (strcmp(j->op, "section") == 0) {
+        SectPlane pl;
+        SectOpts so;
+        section_opts_default(&so);
+        so.spacing = ui_arg_num(&j->args, "spacing", 0);
+        double n[3], a[4];
+        const char *ang = ui_arg(&j->args, "angles", NULL);
+        if (ang && sscanf(ang, "%lf,%lf,%lf,%lf", &a[0], &a[1], &a[2], &a[3]) == 4) {
+            rc = section_plane_angles(&pl, j->p, a[0], a[1], a[2], a[3], e);
+        } else if (ui_vec3(ui_arg(&j->args, "normal", "0,0.5,1"), n)) {
+            rc = section_plane_normal(&pl, j->p, n, e);
+        } else {
+            rc = err_set(e, ERR_USAGE, "section: give the normal as NX,NY,NZ");
+        }
+        SectInfo info;
+        if (!rc) {
+            rc = section_extract(&r, j->vol, &pl, &so, &info, pg, e);
+        }
+    } else if (strcmp(j->op, "section_curve") == 0) {
+        CSectOpts co;
+        csection_opts_default(&co);
+        co.depth = ui_arg_num(&j->args, "depth", 0);
+        CSection *cs = NULL;
+        rc = csection_extract(&cs, j->vol, j->slice, j->xy, j->n, &co, pg, e);
+        if (!rc) {
+            r = cs->img;
+            cs->img = NULL;
+        }
+        csection_free(cs);
+    } else if (strcmp(j->op, "cutout") == 0) {
+        double n[3], lo, hi;
+        CutOpts co;
+        cutout_opts_default(&co);
+        pctl_vol(j->vol, 30, 99, &lo, &hi, e);
+        co.level = ui_arg_num(&j->args, "level", lo + 0.25 * (hi - lo));
+        co.view.az = 30;
+        co.view.el = 15;
+        co.view.w = co.view.h = 512;
+        if (!ui_vec3(ui_arg(&j->args, "normal", "0,1,0"), n)) {
+            rc = err_set(e, ERR_USAGE, "cutout: give the normal as NX,NY,NZ");
+        }
+        if (!rc) {
+            rc = section_plane_normal(&co.plane, j->p, n, e);
+        }
+        Mesh m;
+        mesh_init(&m);
+        IsoOpts io;
+        iso_opts_default(&io);
+        io.level = co.level;
+        if (!rc) {
+            rc = iso_extract(&m, j->vol, &io, pg, e);
+        }
+        if (!rc) {
+            rc = cutout_render(&r, j->vol, &m, &co, pg, e);
+        }
+        mesh_done(&m);
+    } else {
+        rc = err_set(e, ERR_UNSUPPORTED, "%s is not a volume job", j->op);
+    }
+    if (rc) {
+        img_free(r);
+        return rc;
+    }
+    UiImgResult *res = calloc(1, sizeof *res);
+    if (!res) {
+        img_free(r);
+        return err_set(e, ERR_NOMEM, "out of memory");
+    }
+    res->img = r;
+    snprintf(res->title, sizeof res->title, "%s", j->title);
+    snprintf(res->source, sizeof res->source, "%s", j->source);
+    *out = res;
+    return ERR_OK;
+}
+
+static void
+ui_vol_job_submit(Ui *ui, const char *op, const UiArgs *args)
+{
+    Err e;
+    if (!ui->vol) {
+        ui_say(ui, "%s: no scan loaded", op);
+        return;
+    }
+    UiVolJob *j = calloc(1, sizeof *j);
+    if (!j) {
+        return;
+    }
+    snprintf(j->op, sizeof j->op, "%s", op);
+    j->args = *args;
+    double ijk[3] = { (double)ui->cross[0], (double)ui->cross[1], (double)ui->cross[2] };
+    vol_index_to_ras(ui->vol, ijk, j->p);
+    if (strcmp(op, "section_curve") == 0) {
+        UiWin *w;
+        j->slice = ui_focus_img(ui, &w);
+        if (!j->slice || !w || w->kind != UIW_SLICE || ui->n_picks < 2) {
+            ui_say(ui, "curved section: place 2 or more points (Enter) on a slice view first");
+            ui_vol_job_free(j);
+            return;
+        }
+        j->n = ui->n_picks > 64 ? 64 : ui->n_picks;
+        for (int i = 0; i < j->n; i++) {
+            j->xy[2 * i] = ui->picks[i][0];
+            j->xy[2 * i + 1] = ui->picks[i][1];
+        }
+    }
+    j->vol = vol_ref(ui->vol);
+    snprintf(j->title, sizeof j->title, "%d %s", ++ui->n_results, op);
+    snprintf(j->source, sizeof j->source, "result%d.mha", ui->n_results);
+    Job *job = job_new(j->title, ui_vol_job_run, j, ui_vol_job_free, ui_img_result_free, &e);
+    if (!job) {
+        ui_vol_job_free(j);
+        ui_say(ui, "%s", e.msg);
+        return;
+    }
+    if (sched_submit(ui->sched, job, &e)) {
+        ui_say(ui, "%s", e.msg);
+    } else {
+        ui_say(ui, "started: %s", j->title);
+        if (strcmp(op, "section") == 0) {
+            ui_journal(ui, "anamica section %s --point %g,%g,%g --normal %s -o result%d.mha",
+                       ui->path, j->p[0], j->p[1], j->p[2], ui_arg(args, "normal", "0,0.5,1"),
+                       ui->n_results);
+        } else if (strcmp(op, "cutout") == 0) {
+            ui_journal(ui, "anamica cutout %s --plane %g,%g,%g,%s -o result%d.png", ui->path,
+                       j->p[0], j->p[1], j->p[2], ui_arg(args, "normal", "0,1,0"), ui->n_results);
+        }
+    }
+    job_unref(job);
+}
+
+/* ---- measures on the points placed ---- */
+
+static int
+ui_picks_ras(Ui *ui, int need, double (*out)[3])
+{
+    if (ui->n_picks < need) {
+        return 0;
+    }
+    for (int i = 0; i < need; i++) {
+        int k = ui->n_picks - need + i;
+        if (!ui->picks_has_ras[k]) {
+            return 0;
+        }
+        memcpy(out[i], ui->picks_ras[k], sizeof out[i]);
+    }
+    return need;
+}
+
+static void
+ui_op_measure(Ui *ui, const char *what)
+{
+    Err e;
+    double p[3][3];
+    if (strcmp(what, "distance") == 0) {
+        if (!ui_picks_ras(ui, 2, p)) {
+            ui_say(ui, "distance: place two points (Enter) on slices first");
+            return;
+        }
+        ui_say(ui, "distance %.2f mm from %.1f,%.1f,%.1f to %.1f,%.1f,%.1f",
+               meas_distance(p[0], p[1]), p[0][0], p[0][1], p[0][2], p[1][0], p[1][1], p[1][2]);
+        ui_journal(ui, "anamica measure distance %s --from %g,%g,%g --to %g,%g,%g --json",
+                   ui->path, p[0][0], p[0][1], p[0][2], p[1][0], p[1][1], p[1][2]);
+    } else if (strcmp(what, "angle") == 0) {
+        double deg;
+        if (!ui_picks_ras(ui, 3, p)) {
+            ui_say(ui, "angle: place three points (Enter) first; the angle is at the second");
+            return;
+        }
+        if (meas_angle(&deg, p[1], p[0], p[2], &e)) {
+            ui_say(ui, "%s", e.msg);
+            return;
+        }
+        ui_say(ui, "angle %.2f degrees at %.1f,%.1f,%.1f", deg, p[1][0], p[1][1], p[1][2]);
+        ui_journal(ui, "anamica measure angle %s --at %g,%g,%g --a %g,%g,%g --b %g,%g,%g --json",
+                   ui->path, p[1][0], p[1][1], p[1][2], p[0][0], p[0][1], p[0][2], p[2][0],
+                   p[2][1], p[2][2]);
+    } else {
+        UiWin *w;
+        Img *im = ui_focus_img(ui, &w);
+        if (!im || ui->n_picks < 3) {
+            ui_say(ui, "area: place 3 or more points (Enter) around the region on one image");
+            img_free(im);
+            return;
+        }
+        double xy[128], px2, mm2;
+        int n = ui->n_picks > 64 ? 64 : ui->n_picks;
+        for (int i = 0; i < n; i++) {
+            xy[2 * i] = ui->picks[i][0];
+            xy[2 * i + 1] = ui->picks[i][1];
+        }
+        if (meas_area(&px2, &mm2, xy, n, im->spacing[0], im->spacing[1], &e)) {
+            ui_say(ui, "%s", e.msg);
+        } else {
+            ui_say(ui, "area %.2f mm2 (%.1f pixels) inside the B-spline through %d points", mm2,
+                   px2, n);
+        }
+        img_free(im);
+    }
 }
 
 /* ---- isosurfaces ---- */
@@ -1088,6 +1328,14 @@ ui_op_run(Ui *ui, int op, UiArgs *args)
         if (ui_cursor(ui, w, &x, &y) && ui->n_picks < 64) {
             ui->picks[ui->n_picks][0] = x;
             ui->picks[ui->n_picks][1] = y;
+            Img *im = ui_focus_img(ui, NULL);
+            ui->picks_has_ras[ui->n_picks] = im && im->has_pos;
+            if (im && im->has_pos) {
+                for (int i = 0; i < 3; i++) {
+                    ui->picks_ras[ui->n_picks][i] = im->org[i] + x * im->ux[i] + y * im->uy[i];
+                }
+            }
+            img_free(im);
             ui->n_picks++;
             ui_say(ui, "point %d placed at %d,%d (Backspace removes)", ui->n_picks, x, y);
         }
@@ -1103,6 +1351,11 @@ ui_op_run(Ui *ui, int op, UiArgs *args)
                || strcmp(name, "rotate") == 0 || strcmp(name, "window") == 0
                || strcmp(name, "roi") == 0) {
         ui_img_job_submit(ui, op, args);
+    } else if (strcmp(name, "section") == 0 || strcmp(name, "section_curve") == 0
+               || strcmp(name, "cutout") == 0) {
+        ui_vol_job_submit(ui, name, args);
+    } else if (strncmp(name, "measure_", 8) == 0) {
+        ui_op_measure(ui, name + 8);
     } else if (strcmp(name, "iso") == 0) {
         ui_op_iso(ui, args);
     } else if (strcmp(name, "render") == 0 || strcmp(name, "orbit") == 0) {

@@ -19,7 +19,7 @@ import time
 def tissues(preset, m):
     """anamica's MRI presets (src/alg/tf.c) as (value, opacity) lists, m = max."""
     if preset == "brain":
-        return [(0.14 * m, 0.0), (0.31 * m, 0.25), (0.45 * m, 0.6), (0.52 * m, 0.0)]
+        return [(0.28 * m, 0.0), (0.35 * m, 0.35), (0.41 * m, 0.35), (0.46 * m, 0.0)]
     return [(0.16 * m, 1.0)]
 
 
@@ -70,13 +70,15 @@ def main(a):
     elif preset == "brain":
         for v, o in tissues(preset, m):
             op.AddPoint(v, o)
-        col.AddRGBPoint(0.3 * m, 230 / 255.0, 200 / 255.0, 190 / 255.0)
-        col.AddRGBPoint(0.45 * m, 245 / 255.0, 240 / 255.0, 225 / 255.0)
+        col.AddRGBPoint(0.35 * m, 230 / 255.0, 200 / 255.0, 190 / 255.0)
+        col.AddRGBPoint(0.41 * m, 245 / 255.0, 240 / 255.0, 225 / 255.0)
         g = vtk.vtkPiecewiseFunction()
+        # anamica: min(1, |g| / grad_ref) times the ceiling falling from
+        # grad_max / 2 to grad_max (grad_ref 0.04 max, grad_max 0.12 max)
         g.AddPoint(0, 0.0)
+        g.AddPoint(0.04 * m, 1.0)
         g.AddPoint(0.06 * m, 1.0)
-        g.AddPoint(0.25 * m, 1.0)
-        g.AddPoint(0.4 * m, 0.0)
+        g.AddPoint(0.12 * m, 0.0)
         prop.SetGradientOpacity(g)
         prop.ShadeOn()
     else:

@@ -1,7 +1,7 @@
 /* charts.c - speed-against-error charts for `make charts` (doc/accuracy.md).
  *   charts_run OUTDIR PEERS CH2 FATSLICE
- * For each method: the median time of warm runs (ms of CPU, 1 thread) against the error
- * versus an exact answer, one curve per setting swept, drawn with anamica's
+ * For each method: the median time of warm runs (ms of CPU, 1 thread)
+ * against the error versus an exact answer, one curve per setting swept, drawn with anamica's
  * own plotting (plot.h) into OUTDIR/NAME.png; the figures behind every chart
  * are printed as markdown tables.  PEERS: a file of peer lines written by
  * tests/charts/peers.py ("iso PHANTOM N PEER MS AREA_ERR VOL_ERR"); missing
@@ -307,6 +307,13 @@ chart_vren(const char *ch2)
     }
     o.view.w = o.view.h = 256;
     o.threads = 1;
+    /* the min/max bricks are made once per volume (as the TUI does), not
+     * per frame: the chart times the frames */
+    VrenBricks *br = NULL;
+    if (vren_bricks_new(&br, v, &e)) {
+        die("vren_bricks_new", &e);
+    }
+    o.bricks = br;
     Img *ref = NULL;
     o.step = 0.1;
     double rms = vren_time(&ref, v, &o, 1);
@@ -325,7 +332,7 @@ chart_vren(const char *ch2)
             o.step = steps[s] * v->spacing[0];
             o.preview = prev[p];
             Img *im = NULL;
-            double ms = vren_time(&im, v, &o, 3);
+            double ms = vren_time(&im, v, &o, 5);
             double r = img_rmse8(im, ref);
             printf("| %g | %d | %.1f | %.3f | %.1f |\n", steps[s], prev[p], ms, r,
                    r > 0 ? 20 * log10(255 / r) : INFINITY);
@@ -334,6 +341,7 @@ chart_vren(const char *ch2)
         }
     }
     img_free(ref);
+    vren_bricks_free(br);
     vol_unref(v);
     chart_write("vren_ch2", "Volume rendering (ch2, skin, 256x256) vs step 0.1 voxel",
                 "time per frame (ms, 1 thread)", "RMSE (8-bit RGB levels)", c, 3, true, true);
@@ -527,7 +535,8 @@ chart_filt(const char *slice)
     printf("|---|---|---|---|---|---|\n");
     for (int s = 0; s < 3; s++) {
         Img *ri = NULL, *rr = NULL;
-        if (filt_gauss_trunc(&ri, imp, sig[s], 8, &e) || filt_gauss_trunc(&rr, real, sig[s], 8, &e)) {
+        if (filt_gauss_trunc(&ri, imp, sig[s], 8, &e) ||
+            filt_gauss_trunc(&rr, real, sig[s], 8, &e)) {
             die("filt_gauss_trunc", &e);
         }
         double peak = ri->data[80 * 161 + 80];
