@@ -119,6 +119,10 @@ keys Enter
 check "point 2 placed"
 keys F10 m d
 check "distance 10.00 mm"
+# a mouse click (xterm X10 report: ESC [ M button col+33 row+33) moves the crosshair
+tmux send-keys -t "$S" -l "$(printf '\033[M >4')"
+sleep 0.4
+check "voxel 79,135,90"
 keys F10 m r
 check "area: place 3 or more points"
 keys F10 c o

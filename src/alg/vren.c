@@ -18,7 +18,8 @@ struct VrenBricks {
     int nb[3];
     float *mn, *mx;        /* nb[0]*nb[1]*nb[2] each */
     float *gx;             /* largest |gradient| (units per mm) the brick's samples can have */
-    float *grad;           /* NULL or 3 per voxel: the central differences in patient units */
+    float *grad;           /* NULL or 4 per voxel: the value and its central differences
+                            * in patient units (a sample reads 8 records, not 40 values) */
 };
 
 typedef struct VCut {
@@ -108,9 +109,11 @@ vren_bricks_slab(BCtx *c, int bz)
         z1 = z1 > n[2] ? n[2] : z1;
         for (int z = bz * VREN_BRICK; z < z1; z++) {
             for (int y = 0; y < n[1]; y++) {
-                float *g = b->grad + 3 * ((size_t)z * c->sz + (size_t)y * c->sy);
-                for (int x = 0; x < n[0]; x++, g += 3) {
-                    vren_bricks_gvec(c, x, y, z, g);
+                size_t r = (size_t)z * c->sz + (size_t)y * c->sy;
+                float *g = b->grad + 4 * r;
+                for (int x = 0; x < n[0]; x++, g += 4) {
+                    g[0] = c->vals[r + (size_t)x];
+                    vren_bricks_gvec(c, x, y, z, g + 1);
                 }
             }
         }
@@ -217,11 +220,11 @@ vren_bricks_make(VrenBricks **out, Vol *v, bool grads, Err *e)
         return ERR_NOMEM;
     }
     size_t nv = vol_count(v);
-    if (grads && nv <= VREN_GRAD_MAX_BYTES / (3 * sizeof(float))) {
+    if (grads && nv <= VREN_GRAD_MAX_BYTES / (4 * sizeof(float))) {
         Err e2;
         err_clear(&e2);
         /* optional: without the memory the gradients are computed per sample */
-        b->grad = alloc_array(nv, 3 * sizeof(float), "volume gradients", &e2);
+        b->grad = alloc_array(nv, 4 * sizeof(float), "volume gradients", &e2);
     }
     c.b = b;
     c.vals = vals;
@@ -479,14 +482,32 @@ vren_grad_in(const VCtx *c, const int i0[3], const double f[3], double gw[3])
     }
 }
 
+/* vren_tri from the cached records: the same value (the same floats, the
+ * same arithmetic). */
+static inline double
+vren_tri_cached(const VCtx *c, const int i0[3], const double f[3])
+{
+    size_t dx = c->n[0] > 1 ? 4 : 0, dy = c->n[1] > 1 ? 4 * c->sy : 0;
+    size_t dz = c->n[2] > 1 ? 4 * c->sz : 0;
+    const float *q = c->br->grad + 4 * ((size_t)i0[0] + (size_t)i0[1] * c->sy +
+                                        (size_t)i0[2] * c->sz);
+    double c00 = q[0] + f[0] * (q[dx] - q[0]);
+    double c10 = q[dy] + f[0] * (q[dy + dx] - q[dy]);
+    double c01 = q[dz] + f[0] * (q[dz + dx] - q[dz]);
+    double c11 = q[dz + dy] + f[0] * (q[dz + dy + dx] - q[dz + dy]);
+    double c0 = c00 + f[1] * (c10 - c00);
+    double c1 = c01 + f[1] * (c11 - c01);
+    return c0 + f[2] * (c1 - c0);
+}
+
 /* The cached voxel gradients, trilinear (the same weights as vren_grad). */
 static inline void
 vren_grad_cached(const VCtx *c, const int i0[3], const double f[3], double gw[3])
 {
-    size_t dx = c->n[0] > 1 ? 3 : 0, dy = c->n[1] > 1 ? 3 * c->sy : 0;
-    size_t dz = c->n[2] > 1 ? 3 * c->sz : 0;
-    const float *q = c->br->grad + 3 * ((size_t)i0[0] + (size_t)i0[1] * c->sy +
-                                        (size_t)i0[2] * c->sz);
+    size_t dx = c->n[0] > 1 ? 4 : 0, dy = c->n[1] > 1 ? 4 * c->sy : 0;
+    size_t dz = c->n[2] > 1 ? 4 * c->sz : 0;
+    const float *q = c->br->grad + 4 * ((size_t)i0[0] + (size_t)i0[1] * c->sy +
+                                        (size_t)i0[2] * c->sz) + 1;
     double fx = f[0], fy = f[1], fz = f[2];
     for (int a = 0; a < 3; a++) {
         const float *r = q + a;
@@ -696,7 +717,8 @@ vren_ray(const VCtx *c, double px, double py, float *pix, float *dep)
                 kk = tn > kk + 1 ? tn : kk + 1;
                 continue;
             }
-            double f = vren_tri(c, i0, fr);
+            /* mip reads the plain values: a quarter of the memory */
+            double f = c->br->grad && !mip ? vren_tri_cached(c, i0, fr) : vren_tri(c, i0, fr);
             any = true;
             if (mip) {
                 if (f > best) {

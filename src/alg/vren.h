@@ -43,7 +43,7 @@
 #include "tf.h"
 #include "view.h"
 
-#define VREN_BRICK 4
+#define VREN_BRICK 8
 #define VREN_CUTS_MAX 64
 #define VREN_GRAD_MAX_BYTES ((size_t)512 << 20)
 /* Most samples per ray (a smaller step is refused). */

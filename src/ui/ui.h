@@ -33,6 +33,7 @@ typedef struct UiWin {
     bool dirty;              /* the image must be sent again */
     /* where the image landed, for mapping the crosshair (pixels) */
     int px_w, px_h;
+    double fit_off[2], fit_sc[2]; /* raster pixel = fit_off + image pixel * fit_sc */
     int cx, cy;              /* UIW_IMAGE: the cursor, in image pixels */
     /* UIW_PLOT: the data, drawn anew at the window's size */
     double *plot_x, *plot_y; /* owned */

@@ -175,6 +175,8 @@ ui_window_level(Ui *ui, double dwidth, double dlevel)
     }
 }
 
+static MenuContext ui_context(const Ui *ui);
+
 static void
 ui_draw_frame(Ui *ui)
 {
@@ -219,7 +221,7 @@ ui_draw_frame(Ui *ui)
         }
         /* the content area is left alone: images go there after doupdate */
     }
-    /* tray: stowed windows as numbered names */
+    /* tray: stowed windows as numbered names; then the keys of this window */
     mvhline(rows - 2, 0, ' ', cols);
     int x = 0, k = 0;
     mvprintw(rows - 2, x, "tray:");
@@ -229,6 +231,25 @@ ui_draw_frame(Ui *ui)
             mvprintw(rows - 2, x, "[%d %s]", ++k, ui->wins[i]->title);
             x += (int)strlen(ui->wins[i]->title) + 5;
         }
+    }
+    MenuContext ctx = ui_context(ui);
+    char keys[512] = "";
+    size_t kl = 0;
+    const char *last_op = "";
+    for (int i = 0; i < ui->menu->n_binds && kl + 40 < sizeof keys; i++) {
+        const MenuBind *b = &ui->menu->binds[i];
+        const char *op = optable_ops[b->op].name;
+        if (b->ctx != ctx || strcmp(op, last_op) == 0) {
+            continue; /* one key per operation is enough for a reminder */
+        }
+        char kn[KEY_NAME_MAX];
+        key_to_name(b->key, kn, sizeof kn);
+        kl += (size_t)snprintf(keys + kl, sizeof keys - kl, " %s %s", kn, op);
+        last_op = op;
+    }
+    if (x + 12 < cols) {
+        mvprintw(rows - 2, x + 2, "| %s:%.*s  F10 menus", menu_context_name(ctx),
+                 cols - x - 26 > 0 ? cols - x - 26 : 0, keys);
     }
     /* status line with the value under the crosshair */
     mvhline(rows - 1, 0, ' ', cols);
@@ -305,9 +326,52 @@ ui_dispatch(Ui *ui, KeyCode k)
     return true;
 }
 
+/* A click in a window focuses it; in a slice view it also moves the
+ * crosshair there, in an image window the cursor. */
+static void
+ui_mouse(Ui *ui)
+{
+    MEVENT me;
+    if (getmouse(&me) != OK || !(me.bstate & (BUTTON1_CLICKED | BUTTON1_PRESSED))) {
+        return;
+    }
+    for (int i = 0; i < ui->n_wins; i++) {
+        UiWin *w = ui->wins[i];
+        if (w->stowed || me.y < w->y || me.y >= w->y + w->h || me.x < w->x || me.x >= w->x + w->w) {
+            continue;
+        }
+        ui->focus = i;
+        if (w->fit_sc[0] <= 0 || w->fit_sc[1] <= 0) {
+            return;
+        }
+        /* the centre of the clicked cell, in raster pixels, then image pixels */
+        double cw = ui->gfx == UI_GFX_SIXEL ? ui->caps.cell_w : 1;
+        double ch = ui->gfx == UI_GFX_SIXEL ? ui->caps.cell_h : 2;
+        double rx = (me.x - w->x - 1 + 0.5) * cw, ry = (me.y - w->y - 1 + 0.5) * ch;
+        int ix = (int)floor((rx - w->fit_off[0]) / w->fit_sc[0]);
+        int iy = (int)floor((ry - w->fit_off[1]) / w->fit_sc[1]);
+        if (w->kind == UIW_SLICE) {
+            int x, y;
+            if (ui_view_cross_px(ui, w, &x, &y)) {
+                ui_cross_move(ui, w, ix - x, iy - y, 0);
+            }
+        } else if (w->kind == UIW_IMAGE && w->img && ix >= 0 && iy >= 0 && ix < w->img->w
+                   && iy < w->img->h) {
+            w->cx = ix;
+            w->cy = iy;
+            w->dirty = true;
+        }
+        return;
+    }
+}
+
 static void
 ui_key(Ui *ui, int ch)
 {
+    if (ch == KEY_MOUSE) {
+        ui_mouse(ui);
+        return;
+    }
     KeyCode k = ui_key_from_curses(ch);
     /* ANAMICA_UI_LOG=FILE records every key, for debugging terminals */
     static FILE *klog;
@@ -530,6 +594,8 @@ ui_run(const UiOpts *o)
     nodelay(stdscr, TRUE);
     set_escdelay(25);
     typeahead(-1); /* always finish a repaint: pending input must not leave half a screen */
+    mousemask(BUTTON1_CLICKED | BUTTON1_PRESSED, NULL);
+    mouseinterval(0);
     ui->relayout = true;
     while (!ui->quit) {
         if (ui->relayout) {

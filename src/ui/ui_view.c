@@ -195,6 +195,10 @@ ui_view_draw(Ui *ui, UiWin *w)
     if (im && ui_view_fit(ui, r, im, lo, hi, off, sc) == ERR_OK) {
         w->px_w = r->w;
         w->px_h = r->h;
+        w->fit_off[0] = off[0];
+        w->fit_off[1] = off[1];
+        w->fit_sc[0] = sc[0];
+        w->fit_sc[1] = sc[1];
         if (w->kind == UIW_IMAGE && ui->wins[ui->focus] == w) {
             /* the cursor, for probes and picks */
             int rx = (int)lround(off[0] + (w->cx + 0.5) * sc[0] - 0.5);

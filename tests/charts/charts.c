@@ -1,11 +1,12 @@
 /* charts.c - speed-against-error charts for `make charts` (doc/accuracy.md).
- *   charts_run OUTDIR PEERS CH2 FATSLICE
+ *   charts_run OUTDIR PEERS CH2 FATSLICE [iso|vren|section|filt|meas]
  * For each method: the median time of warm runs (ms of CPU, 1 thread)
- * against the error versus an exact answer, one curve per setting swept, drawn with anamica's
- * own plotting (plot.h) into OUTDIR/NAME.png; the figures behind every chart
- * are printed as markdown tables.  PEERS: a file of peer lines written by
- * tests/charts/peers.py ("iso PHANTOM N PEER MS AREA_ERR VOL_ERR"); missing
- * = no peer points.  CH2, FATSLICE: the samples; missing = that chart skipped. */
+ * against the error versus an exact answer, one curve per setting swept,
+ * drawn with anamica's own plotting (plot.h) into OUTDIR/NAME.png; the
+ * figures behind every chart are printed as markdown tables.  PEERS: a file
+ * of peer lines written by tests/charts/peers.py ("iso PHANTOM N PEER MS
+ * AREA_ERR VOL_ERR"); missing = no peer points.  CH2, FATSLICE: the
+ * samples; missing = that chart skipped.  The last argument runs one group. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
