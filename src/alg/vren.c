@@ -534,7 +534,8 @@ vren_brick_of(const VCtx *c, const int i0[3], int b[3])
 
 /* Ray parameter at which the ray (index space oi + t di) leaves brick b. */
 static double
-vren_brick_exit(const VCtx *c, const int b[3], const double oi[3], const double di[3])
+vren_brick_exit(const VCtx *c, const int b[3], const double oi[3], const double di[3],
+                const double idi[3])
 {
     double t = INFINITY;
     for (int a = 0; a < 3; a++) {
@@ -543,14 +544,14 @@ vren_brick_exit(const VCtx *c, const int b[3], const double oi[3], const double 
             if (b[a] == c->br->nb[a] - 1 || hi >= c->n[a] - 1) {
                 hi = c->n[a] - 0.5;
             }
-            double ta = (hi - oi[a]) / di[a];
+            double ta = (hi - oi[a]) * idi[a];
             t = ta < t ? ta : t;
         } else if (di[a] < 0) {
             double lo = b[a] * VREN_BRICK;
             if (b[a] == 0) {
                 lo = -0.5;
             }
-            double ta = (lo - oi[a]) / di[a];
+            double ta = (lo - oi[a]) * idi[a];
             t = ta < t ? ta : t;
         }
     }
@@ -639,7 +640,9 @@ vren_ray(const VCtx *c, double px, double py, float *pix, float *dep)
                 nc++;
             }
         }
-        double step = c->step;
+        double step = c->step, istep = 1.0 / step;
+        double idi[3] = { di[0] != 0 ? 1.0 / di[0] : 0, di[1] != 0 ? 1.0 / di[1] : 0,
+                          di[2] != 0 ? 1.0 / di[2] : 0 };
         double kk = ceil(t0 / step);
         double kend = floor(t1 / step);
         bool was_cut = false;
@@ -705,8 +708,10 @@ vren_ray(const VCtx *c, double px, double py, float *pix, float *dep)
             }
             if (skip) {
                 any = true;
-                double te = vren_brick_exit(c, b, oi, di);
-                double tn = ceil(te / step);
+                double te = vren_brick_exit(c, b, oi, di, idi);
+                /* a sample within rounding of the exit is looked at again
+                 * (it is in this brick or the next), never jumped over */
+                double tn = ceil(te * istep - 1e-6);
                 /* never past a cut's start: the cut decides what follows it */
                 for (int k = 0; k < nc; k++) {
                     if (cuts[k].t0 > t && cuts[k].t0 < te) {
