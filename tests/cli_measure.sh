@@ -61,7 +61,8 @@ expect 0 "$A" measure volume "$T/sph.nii" --contours "$T/sph.json" --gap 0.5 --j
 has "$T/out" '"thickness_mm": 0.5, "gap_mm": 0.5'
 expect 2 "$A" measure volume "$T/sph.nii" --contours "$T/sph.json" --gap 1
 # broken contour files: named, with the line
-printf '{"contours": [\n{"slice": 3, "points": [[1, 2], [3, 4], [5, 0]]},\n{"slice": 5, "points": [[1, 2], [3, 4], [5, 0]]}]}\n' >"$T/gap.json"
+P='"points": [[1, 2], [3, 4], [5, 0]]'
+printf '{"contours": [\n{"slice": 3, %s},\n{"slice": 5, %s}]}\n' "$P" "$P" >"$T/gap.json"
 expect 1 "$A" measure volume "$T/sph.nii" --contours "$T/gap.json"
 has "$T/err" "slice 4 has no contour"
 printf '{"contours": [\n{"slice": 3, "points": [[1, 2], [3 4]]}]}\n' >"$T/bad.json"

@@ -42,7 +42,7 @@
 #include "../core/err.h"
 
 #define TURN_MAX_VERTS 65536
-#define TURN_MAX_EVENTS 50000000
+#define TURN_MAX_EVENTS 16777216   /* 4096 x 4096 vertices: 256 MiB of events */
 #define TURN_SIMILAR 0.5
 #define TURN_PLINTH 0.1
 

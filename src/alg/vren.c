@@ -1057,10 +1057,10 @@ vren_render(Img **img, Img **depth, Vol *v, const VrenOpts *o, Progress *pg, Err
      * hull may be a little larger than the active cells, never smaller */
     c.none = o->tf.mode != TF_MIP && bhi[0] < 0;
     for (int a = 0; a < 3; a++) {
-        c.hull[0][a] = blo[a] <= 0 ? -0.5 : blo[a] * VREN_BRICK - 0.5;
+        c.hull[0][a] = blo[a] <= 0 ? -0.5 : blo[a] * (double)VREN_BRICK - 0.5;
         c.hull[1][a] = bhi[a] >= c.br->nb[a] - 1 ? c.n[a] - 0.5 :
-                       (bhi[a] + 1) * VREN_BRICK + 0.5;
-        if (o->tf.mode == TF_MIP || o->no_skip || o->n_cuts > 0) {
+                       (bhi[a] + 1) * (double)VREN_BRICK + 0.5;
+        if (o->tf.mode == TF_MIP || o->no_skip || o->n_cuts > 0 || bhi[0] < 0) {
             c.hull[0][a] = -0.5;
             c.hull[1][a] = c.n[a] - 0.5;
         }

@@ -20,7 +20,8 @@
  * their samples and gradients can read; a brick whose range the transfer
  * function shows nowhere (tf_may_show) is jumped over, and in mip a brick
  * whose max is not above the ray's current max.  Skipping is exact (the
- * picture is the same with no_skip).  Rows are shared among threads.
+ * picture is the same with no_skip).  16 x 16 pixel tiles are shared among
+ * threads through an atomic counter.
  *
  * Cut-away blocks: every sample inside a cut is removed.  The first sample
  * inside the volume after a ray leaves a cut is a wall: when its value is at

@@ -281,7 +281,8 @@ ct_contour(Contours *ct, Js *j)
         break;
     }
     if (!have_slice || !have_pts) {
-        return js_fail(j, have_slice ? "a contour has no \"points\"" : "a contour has no \"slice\"");
+        return js_fail(j, have_slice ? "a contour has no \"points\""
+                                     : "a contour has no \"slice\"");
     }
     ct->n++;
     return ERR_OK;
@@ -780,43 +781,45 @@ measure_volume(int argc, char **argv, bool voxels_only)
         rc = cli_fail(&e);
         goto done;
     }
+    /* a sixel picture on stdout: the numbers go to stderr */
+    FILE *fp = render && strcmp(render, "-") == 0 ? stderr : stdout;
     if (json) {
-        printf("{\"file\": ");
-        cli_json_str(stdout, in.paths[0]);
-        printf(", \"axis\": \"%c\", \"slices\": %d, \"first_slice\": %d, \"last_slice\": %d, "
-               "\"spacing_mm\": %.6g, \"thickness_mm\": %.6g, \"gap_mm\": %.6g, "
-               "\"volume_mm3\": %.10g, \"areas_mm2\": [", 'x' + ct.axis, mv.n_slices,
-               mv.first_slice, mv.last_slice, d, d - gap, gap, mv.volume_mm3);
+        fprintf(fp, "{\"file\": ");
+        cli_json_str(fp, in.paths[0]);
+        fprintf(fp, ", \"axis\": \"%c\", \"slices\": %d, \"first_slice\": %d, \"last_slice\": %d, "
+                "\"spacing_mm\": %.6g, \"thickness_mm\": %.6g, \"gap_mm\": %.6g, "
+                "\"volume_mm3\": %.10g, \"areas_mm2\": [", 'x' + ct.axis, mv.n_slices,
+                mv.first_slice, mv.last_slice, d, d - gap, gap, mv.volume_mm3);
         for (int i = 0; i < mv.n_slices; i++) {
-            printf("%s%.8g", i ? ", " : "", mv.area_mm2[i]);
+            fprintf(fp, "%s%.8g", i ? ", " : "", mv.area_mm2[i]);
         }
-        printf("]");
+        fprintf(fp, "]");
         if (thr_s) {
-            printf(", \"threshold\": [%.10g, %.10g], \"voxels_inside\": %zu, "
-                   "\"voxels_in_range\": %zu, \"voxel_volume_mm3\": %.10g", lo, hi, inside,
-                   in_range, (double)in_range * vox_mm3);
+            fprintf(fp, ", \"threshold\": [%.10g, %.10g], \"voxels_inside\": %zu, "
+                    "\"voxels_in_range\": %zu, \"voxel_volume_mm3\": %.10g", lo, hi, inside,
+                    in_range, (double)in_range * vox_mm3);
         }
         if (mesh_out || render) {
-            printf(", \"mesh\": {\"path\": ");
-            cli_json_str(stdout, mesh_out ? mesh_out : "");
-            printf(", \"vertices\": %zu, \"triangles\": %zu, \"volume_mm3\": %.10g, "
-                   "\"area_mm2\": %.10g, \"closed\": %s, \"oriented\": %s, \"genus\": %ld}",
-                   m.n_vert, m.n_tri, mm.volume_mm3, mm.area_mm2, mm.closed ? "true" : "false",
-                   mm.oriented ? "true" : "false", mm.genus_total);
+            fprintf(fp, ", \"mesh\": {\"path\": ");
+            cli_json_str(fp, mesh_out ? mesh_out : "");
+            fprintf(fp, ", \"vertices\": %zu, \"triangles\": %zu, \"volume_mm3\": %.10g, "
+                    "\"area_mm2\": %.10g, \"closed\": %s, \"oriented\": %s, \"genus\": %ld}",
+                    m.n_vert, m.n_tri, mm.volume_mm3, mm.area_mm2, mm.closed ? "true" : "false",
+                    mm.oriented ? "true" : "false", mm.genus_total);
         }
-        printf("}\n");
+        fprintf(fp, "}\n");
     } else {
-        printf("volume %.6g mm3 (%d slices %d..%d along %c, spacing %g mm, thickness %g mm, "
-               "gap %g mm)\n", mv.volume_mm3, mv.n_slices, mv.first_slice, mv.last_slice,
-               'x' + ct.axis, d, d - gap, gap);
+        fprintf(fp, "volume %.6g mm3 (%d slices %d..%d along %c, spacing %g mm, thickness %g mm, "
+                "gap %g mm)\n", mv.volume_mm3, mv.n_slices, mv.first_slice, mv.last_slice,
+                'x' + ct.axis, d, d - gap, gap);
         if (thr_s) {
-            printf("voxels inside the contours: %zu, in %g..%g: %zu = %.6g mm3\n", inside, lo,
-                   hi, in_range, (double)in_range * vox_mm3);
+            fprintf(fp, "voxels inside the contours: %zu, in %g..%g: %zu = %.6g mm3\n", inside, lo,
+                    hi, in_range, (double)in_range * vox_mm3);
         }
         if (mesh_out || render) {
-            printf("mesh %s: %zu triangles, enclosed volume %.6g mm3, %s\n",
-                   mesh_out ? mesh_out : "(not written)", m.n_tri,
-                   mm.volume_mm3, mm.closed ? "closed" : "NOT closed");
+            fprintf(fp, "mesh %s: %zu triangles, enclosed volume %.6g mm3, %s\n",
+                    mesh_out ? mesh_out : "(not written)", m.n_tri,
+                    mm.volume_mm3, mm.closed ? "closed" : "NOT closed");
         }
     }
     rc = CLI_OK;
