@@ -125,6 +125,11 @@ sleep 0.4
 check "voxel 79,135,90"
 keys F10 m r
 check "area: place 3 or more points"
+keys S-Down Enter S-Left Enter
+keys F10 m r
+check "area [0-9.]* mm2"
+keys F10 m c
+check "turning-function metric [0-9.]*: \(similar\|different\)"
 keys F10 c o
 check "Oblique section"
 keys Enter

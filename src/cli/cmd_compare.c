@@ -12,6 +12,7 @@
 #include "../out/out_png.h"
 #include "../out/out_sixel.h"
 #include "../out/plot.h"
+#include "../alg/cmproi.h"
 #include "cli.h"
 
 #define COMPARE_BINS_MAX 4096
@@ -66,38 +67,14 @@ typedef struct Side {
     TurnFn tf;
 } Side;
 
-static int
-side_hist(Side *s, int bins, double lo, double hi, int which, Err *e)
-{
-    if (hist_img(&s->h, s->im, s->mask, bins, lo, hi, e)) {
-        return e->code;
-    }
-    s->count = alloc_array((size_t)bins, sizeof *s->count, "histogram", e);
-    if (!s->count) {
-        return ERR_NOMEM;
-    }
-    for (int i = 0; i < bins; i++) {
-        s->count[i] = (double)s->h.count[i];
-    }
-    double *xy;
-    int n;
-    int rc = turn_hist_polygon(&xy, &n, s->count, bins, e);
-    if (!rc) {
-        rc = turn_from_polygon(&s->tf, xy, n, e);
-        alloc_free(xy);
-    }
-    if (rc) {
-        err_wrap(e, "roi %d", which);
-    }
-    return rc;
-}
-
 CLI_COMMAND(compare, "compare two ROIs' histogram shapes (turning-function metric, 0..1)")
 {
     CliImgIn in;
     memset(&in, 0, sizeof in);
     const char *v, *bins_s = NULL, *out = NULL, *index2 = NULL;
-    bool json = false;
+    bool json = false, cmp_done = false;
+    CmpRoi c;
+    memset(&c, 0, sizeof c);
     Side sd[2];
     memset(sd, 0, sizeof sd);
     sd[0].kind = sd[1].kind = ROI_KIND_COUNT;
@@ -196,66 +173,34 @@ CLI_COMMAND(compare, "compare two ROIs' histogram shapes (turning-function metri
         || (rc = cli_img_load(&in2, &sd[1].im)) != CLI_OK) {
         goto done;
     }
-    double lo = INFINITY, hi = -INFINITY;
     for (int s = 0; s < 2; s++) {
         if (roi_mask(&sd[s].mask, &sd[s].pixels, roi[s], sd[s].im->w, sd[s].im->h, &e)) {
             err_wrap(&e, "compare: roi %d", s + 1);
             rc = cli_fail(&e);
             goto done;
         }
-        Hist h;
-        if (hist_img(&h, sd[s].im, sd[s].mask, 1, NAN, NAN, &e)) {
-            rc = cli_fail(&e);
-            goto done;
-        }
-        uint64_t n = h.n;
-        if (n > 0) {
-            lo = h.min < lo ? h.min : lo;
-            hi = h.max > hi ? h.max : hi;
-        }
-        hist_free(&h);
-        if (n == 0) {
-            err_set(&e, ERR_RANGE, "%s: roi %d holds no pixel with a value (%zu pixels inside)",
-                    in.in.paths[s && in.in.n_paths == 2 ? 1 : 0], s + 1, sd[s].pixels);
-            rc = cli_fail(&e);
-            goto done;
-        }
     }
-    if (bins == 0) {
-        size_t nmin = sd[0].pixels < sd[1].pixels ? sd[0].pixels : sd[1].pixels;
-        bins = lround(sqrt((double)nmin));
-        bins = bins < 4 ? 4 : (bins > 32 ? 32 : bins);
-    }
-    /* integer data (CT, 8-bit MRI): bins of a whole number of values with
-     * edges at half-integers, so no bin is empty by aliasing (a comb of empty
-     * bins would dominate the turning function) */
-    bool integral = true;
-    for (int s = 0; s < 2 && integral; s++) {
-        size_t np = (size_t)sd[s].im->w * (size_t)sd[s].im->h;
-        for (size_t i = 0; i < np && integral; i++) {
-            float f = sd[s].im->data[i * (size_t)sd[s].im->nc];
-            integral = !sd[s].mask[i] || !isfinite(f) || f == floorf(f);
-        }
-    }
-    if (integral && hi - lo < 1e9) {
-        double w = ceil((hi - lo + 1.0) / (double)bins);
-        lo -= 0.5;
-        hi = lo + w * (double)bins;
-    } else if (!(hi > lo)) {
-        lo -= 0.5;
-        hi += 0.5;
-    }
-    for (int s = 0; s < 2; s++) {
-        if (side_hist(&sd[s], (int)bins, lo, hi, s + 1, &e)) {
-            rc = cli_fail(&e);
-            goto done;
-        }
-    }
-    TurnMatch m;
-    if (turn_distance(&m, &sd[0].tf, &sd[1].tf, &e)) {
+    if (cmproi_run(&c, sd[0].im, sd[0].mask, sd[1].im, sd[1].mask, (int)bins, &e)) {
+        err_wrap(&e, "%s", in.in.paths[0]);
         rc = cli_fail(&e);
         goto done;
     }
+    cmp_done = true;
+    bins = c.bins;
+    double lo = c.lo, hi = c.hi;
+    for (int s = 0; s < 2; s++) {
+        sd[s].h = c.h[s];
+        sd[s].tf = c.tf[s];
+        sd[s].count = alloc_array((size_t)bins, sizeof *sd[s].count, "histogram", &e);
+        if (!sd[s].count) {
+            rc = cli_fail(&e);
+            goto done;
+        }
+        for (int i = 0; i < bins; i++) {
+            sd[s].count[i] = (double)c.h[s].count[i];
+        }
+    }
+    TurnMatch m = c.match;
     bool similar = m.metric < TURN_SIMILAR;
     if (out) {
         edges = alloc_array((size_t)bins + 1, sizeof *edges, "plot", &e);
@@ -324,13 +269,14 @@ CLI_COMMAND(compare, "compare two ROIs' histogram shapes (turning-function metri
                 (unsigned long long)sd[1].h.n, bins, lo, hi);
     }
 done:
+    if (cmp_done) {
+        cmproi_free(&c);
+    }
     for (int s = 0; s < 2; s++) {
         roi_free(roi[s]);
         img_free(sd[s].im);
         alloc_free(sd[s].mask);
-        hist_free(&sd[s].h);
         alloc_free(sd[s].count);
-        turn_free(&sd[s].tf);
         alloc_free(ny[s]);
     }
     alloc_free(edges);

@@ -163,6 +163,8 @@ const MenuOp optable_ops[] = {
     { "measure_distance", "distance in mm between the last two points placed", NULL, 0 },
     { "measure_angle", "angle at the middle one of the last three points placed", NULL, 0 },
     { "measure_area", "area in mm2 of the closed B-spline through the points placed", NULL, 0 },
+    { "compare", "compare two rectangles (last 4 points placed) by their histograms' shapes",
+      NULL, 0 },
     { "orbit", "turn the view of a surface or rendering by some degrees", f_orbit, N(f_orbit) },
 
     { "jobs", "show the job list", NULL, 0 },

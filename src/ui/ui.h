@@ -37,6 +37,7 @@ typedef struct UiWin {
     int cx, cy;              /* UIW_IMAGE: the cursor, in image pixels */
     /* UIW_PLOT: the data, drawn anew at the window's size */
     double *plot_x, *plot_y; /* owned */
+    double *plot_y2;         /* owned: a second series, or NULL */
     int plot_n;
     int plot_style;          /* PlotStyle */
     char plot_xlabel[48], plot_ylabel[48];

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "../alg/calc.h"
+#include "../alg/cmproi.h"
 #include "../alg/csection.h"
 #include "../alg/cutout.h"
 #include "../alg/filt.h"
@@ -28,6 +29,7 @@
 #include "../alg/section.h"
 #include "../alg/rot.h"
 #include "../alg/zoom.h"
+#include "../core/alloc.h"
 #include "../core/orient.h"
 #include "../io/meshio.h"
 #include "../io/vio.h"
@@ -632,6 +634,78 @@ ui_op_measure(Ui *ui, const char *what)
         }
         img_free(im);
     }
+}
+
+static void ui_plot_window(Ui *ui, const char *title, const double *x, const double *y, int n,
+                           int style, const char *xl, const char *yl);
+
+static void
+ui_op_compare(Ui *ui)
+{
+    Err e;
+    UiWin *w;
+    Img *im = ui_focus_img(ui, &w);
+    if (!im || ui->n_picks < 4) {
+        ui_say(ui, "compare: place 4 points (Enter): two corners of each rectangle");
+        img_free(im);
+        return;
+    }
+    uint8_t *mask[2] = { NULL, NULL };
+    Roi *roi[2] = { NULL, NULL };
+    int rc = ERR_OK;
+    for (int s = 0; s < 2 && !rc; s++) {
+        const double *p0 = ui->picks[ui->n_picks - 4 + 2 * s], *p1 = ui->picks[ui->n_picks - 3 + 2 * s];
+        double v[4] = { fmin(p0[0], p1[0]), fmin(p0[1], p1[1]), fmax(p0[0], p1[0]),
+                        fmax(p0[1], p1[1]) };
+        size_t cnt;
+        rc = roi_new(&roi[s], ROI_RECT, v, 4, &e);
+        if (!rc) {
+            rc = roi_mask(&mask[s], &cnt, roi[s], im->w, im->h, &e);
+        }
+    }
+    CmpRoi c;
+    if (!rc && (rc = cmproi_run(&c, im, mask[0], im, mask[1], 0, &e)) == ERR_OK) {
+        double *edges = malloc(sizeof(double) * (size_t)(c.bins + 1));
+        double *y[2] = { malloc(sizeof(double) * (size_t)c.bins),
+                         malloc(sizeof(double) * (size_t)c.bins) };
+        if (edges && y[0] && y[1]) {
+            for (int i = 0; i <= c.bins; i++) {
+                edges[i] = hist_bin_edge(&c.h[0], i);
+            }
+            for (int s = 0; s < 2; s++) {
+                double peak = 0;
+                for (int i = 0; i < c.bins; i++) {
+                    peak = (double)c.h[s].count[i] > peak ? (double)c.h[s].count[i] : peak;
+                }
+                for (int i = 0; i < c.bins; i++) {
+                    y[s][i] = peak > 0 ? (double)c.h[s].count[i] / peak : 0;
+                }
+            }
+            char t[80];
+            snprintf(t, sizeof t, "%d compare: metric %.3f, %s", ++ui->n_results, c.match.metric,
+                     c.match.metric < TURN_SIMILAR ? "similar" : "different");
+            ui_plot_window(ui, t, edges, y[0], c.bins, PLOT_STEPS, "intensity", "count / peak");
+            UiWin *pw = ui->wins[ui->n_wins - 1];
+            if (pw->kind == UIW_PLOT && !pw->plot_y2) {
+                pw->plot_y2 = y[1];
+                y[1] = NULL;
+            }
+            ui_say(ui, "turning-function metric %.3f: %s (below %.1f is similar)", c.match.metric,
+                   c.match.metric < TURN_SIMILAR ? "similar" : "different", TURN_SIMILAR);
+        }
+        free(edges);
+        free(y[0]);
+        free(y[1]);
+        cmproi_free(&c);
+    }
+    if (rc) {
+        ui_say(ui, "compare: %s", e.msg);
+    }
+    for (int s = 0; s < 2; s++) {
+        roi_free(roi[s]);
+        alloc_free(mask[s]);
+    }
+    img_free(im);
 }
 
 /* ---- isosurfaces ---- */
@@ -1354,6 +1428,8 @@ ui_op_run(Ui *ui, int op, UiArgs *args)
     } else if (strcmp(name, "section") == 0 || strcmp(name, "section_curve") == 0
                || strcmp(name, "cutout") == 0) {
         ui_vol_job_submit(ui, name, args);
+    } else if (strcmp(name, "compare") == 0) {
+        ui_op_compare(ui);
     } else if (strncmp(name, "measure_", 8) == 0) {
         ui_op_measure(ui, name + 8);
     } else if (strcmp(name, "iso") == 0) {

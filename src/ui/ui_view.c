@@ -115,7 +115,10 @@ ui_view_plot(Ui *ui, UiWin *w, Pix *r)
     pl.title = w->title;
     pl.xlabel = w->plot_xlabel;
     pl.ylabel = w->plot_ylabel;
-    if (plot_add(&pl, NULL, w->plot_x, w->plot_y, w->plot_n, (PlotStyle)w->plot_style, &e)) {
+    if (plot_add(&pl, w->plot_y2 ? "region 1" : NULL, w->plot_x, w->plot_y, w->plot_n,
+                 (PlotStyle)w->plot_style, &e)
+        || (w->plot_y2 && plot_add(&pl, "region 2", w->plot_x, w->plot_y2, w->plot_n,
+                                   (PlotStyle)w->plot_style, &e))) {
         return;
     }
     int pw = ui->gfx == UI_GFX_SIXEL ? r->w : r->w * ui->caps.cell_w;

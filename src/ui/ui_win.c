@@ -41,6 +41,7 @@ ui_win_close(Ui *ui, int idx)
     img_free(ui->wins[idx]->img);
     free(ui->wins[idx]->plot_x);
     free(ui->wins[idx]->plot_y);
+    free(ui->wins[idx]->plot_y2);
     if (ui->wins[idx]->mesh) {
         mesh_done(ui->wins[idx]->mesh);
         free(ui->wins[idx]->mesh);
