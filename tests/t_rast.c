@@ -438,8 +438,8 @@ rast_orientation_markers(void)
     mk_box(&mg, -5, -5, 40, 5, 5, 50);
     mk_box(&mb, -5, 40, -5, 5, 50, 5);
     mk_box(&core, -20, -20, -20, 20, 20, 20);
-    RastMesh rm[4] = { { &mr, { 255, 0, 0 } }, { &mg, { 0, 255, 0 } }, { &mb, { 0, 0, 255 } },
-                       { &core, { 128, 128, 128 } } };
+    RastMesh rm[4] = { { &mr, { 255, 0, 0 }, NULL }, { &mg, { 0, 255, 0 }, NULL },
+                       { &mb, { 0, 0, 255 }, NULL }, { &core, { 128, 128, 128 }, NULL } };
     struct {
         double az, el, roll;
         int red, green, blue;   /* expected place: 1 left / top, 2 right / bottom, 0 centre,
@@ -536,7 +536,7 @@ rast_perspective_vs_ortho(void)
     Mesh nearb, farb;
     mk_box(&nearb, -30, 30, -5, -20, 40, 5);     /* anterior, on the patient's left */
     mk_box(&farb, 20, -40, -5, 30, -30, 5);      /* posterior, on the right */
-    RastMesh rm[2] = { { &nearb, { 255, 0, 0 } }, { &farb, { 0, 0, 255 } } };
+    RastMesh rm[2] = { { &nearb, { 255, 0, 0 }, NULL }, { &farb, { 0, 0, 255 }, NULL } };
     long cnt[2][2];
     for (int persp = 0; persp < 2; persp++) {
         RastScene s;
@@ -664,7 +664,7 @@ rast_threads_same_picture(void)
     Mesh a, b;
     mk_sphere(&a, 0, 0, 0, 40, 64, 32);
     mk_box(&b, -60, -10, -60, 60, 10, -30);
-    RastMesh rm[2] = { { &a, { 220, 200, 180 } }, { &b, { 100, 160, 220 } } };
+    RastMesh rm[2] = { { &a, { 220, 200, 180 }, NULL }, { &b, { 100, 160, 220 }, NULL } };
     Img *ref = NULL;
     int th[] = { 1, 2, 3, 7, 16 };
     for (int k = 0; k < 5; k++) {

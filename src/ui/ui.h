@@ -75,6 +75,8 @@ typedef struct Ui {
     bool picks_has_ras[64];
     int n_picks;
     int n_results;           /* numbering of result windows */
+    struct VrenBricks *bricks;  /* owned: the renderer's brick grid of vol, made once by the
+                                   first rendering job (lent read-only to later ones) */
     int next_wid;
 } Ui;
 

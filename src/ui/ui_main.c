@@ -11,6 +11,7 @@
 
 #include "../alg/oslice.h"
 #include "../alg/pctl.h"
+#include "../alg/vren.h"
 #include "../core/orient.h"
 #include "../io/vio.h"
 #include "../out/out_png.h"
@@ -51,6 +52,14 @@ ui_open(Ui *ui, const char *path)
         snprintf(ui->status, sizeof ui->status, "%s", e.msg);
         return ERR_IO;
     }
+    if (ui->sched) {
+        /* jobs may hold the old volume's bricks: let them finish first */
+        sched_cancel_all(ui->sched);
+        sched_wait_idle(ui->sched);
+        ui_jobs_collect(ui);
+    }
+    vren_bricks_free(ui->bricks);
+    ui->bricks = NULL;
     vol_unref(ui->vol);
     ui->vol = v;
     snprintf(ui->path, sizeof ui->path, "%s", path);
@@ -636,6 +645,7 @@ ui_run(const UiOpts *o)
     }
     endwin();
     sched_free(ui->sched);
+    vren_bricks_free(ui->bricks);
     while (ui->n_wins) {
         ui_win_close(ui, ui->n_wins - 1);
     }

@@ -846,6 +846,8 @@ typedef struct UiVrenJob {
 struct UiVrenResult {
     Img *img;
     int wid;
+    VrenBricks *bricks;  /* made by this job for its volume, handed to the UI */
+    Vol *vol;            /* borrowed, only compared: the volume they belong to */
 };
 
 static void
@@ -864,6 +866,7 @@ ui_vren_result_free(void *p)
     UiVrenResult *r = p;
     if (r) {
         img_free(r->img);
+        vren_bricks_free(r->bricks);
         free(r);
     }
 }
@@ -877,7 +880,16 @@ ui_vren_job_run(void **out, void *ctx, Progress *pg, Err *e)
         return err_set(e, ERR_NOMEM, "out of memory");
     }
     r->wid = j->wid;
-    int rc = vren_render(&r->img, NULL, j->vol, &j->o, pg, e);
+    r->vol = j->vol;
+    int rc = ERR_OK;
+    if (!j->o.bricks) {
+        /* the first rendering of this volume makes the brick grid, once */
+        rc = vren_bricks_new(&r->bricks, j->vol, e);
+        j->o.bricks = r->bricks;
+    }
+    if (!rc) {
+        rc = vren_render(&r->img, NULL, j->vol, &j->o, pg, e);
+    }
     if (rc) {
         ui_vren_result_free(r);
         return rc;
@@ -921,6 +933,7 @@ ui_vren_start(Ui *ui, UiWin *w)
                  : strcmp(w->mode, "transparent") == 0 ? TF_TRANSPARENT : TF_SURFACE;
     j->vol = vol_ref(ui->vol);
     j->wid = w->wid;
+    j->o.bricks = ui->bricks; /* borrowed; the UI frees them only when no job runs */
     char name[96];
     snprintf(name, sizeof name, UI_VREN_PREFIX " %s %s az %.0f el %.0f", w->mode, w->preset,
              w->az, w->el);
@@ -945,6 +958,10 @@ ui_vren_start(Ui *ui, UiWin *w)
 static void
 ui_vren_collect(Ui *ui, UiVrenResult *r)
 {
+    if (r->bricks && !ui->bricks && r->vol == ui->vol) {
+        ui->bricks = r->bricks;
+        r->bricks = NULL;
+    }
     for (int i = 0; i < ui->n_wins; i++) {
         UiWin *w = ui->wins[i];
         if (w->wid == r->wid && w->kind == UIW_RENDER) {
