@@ -187,6 +187,22 @@ ui_img_result_free(void *p)
     }
 }
 
+/* Wraps a job's image as its result (taking r over, freeing it on failure). */
+static int
+ui_img_result_hand(void **out, Img *r, const char *title, const char *source, Err *e)
+{
+    UiImgResult *res = calloc(1, sizeof *res);
+    if (!res) {
+        img_free(r);
+        return err_set(e, ERR_NOMEM, "out of memory");
+    }
+    res->img = r;
+    snprintf(res->title, sizeof res->title, "%s", title);
+    snprintf(res->source, sizeof res->source, "%s", source);
+    *out = res;
+    return ERR_OK;
+}
+
 static bool
 ui_parse_range(const char *s, double *lo, double *hi)
 {
@@ -275,16 +291,7 @@ ui_img_job_run(void **out, void *ctx, Progress *pg, Err *e)
         img_free(r);
         return rc;
     }
-    UiImgResult *res = calloc(1, sizeof *res);
-    if (!res) {
-        img_free(r);
-        return err_set(e, ERR_NOMEM, "out of memory");
-    }
-    res->img = r;
-    snprintf(res->title, sizeof res->title, "%s", j->title);
-    snprintf(res->source, sizeof res->source, "%s", j->source);
-    *out = res;
-    return ERR_OK;
+    return ui_img_result_hand(out, r, j->title, j->source, e);
 }
 
 static void
@@ -499,16 +506,7 @@ ui_vol_job_run(void **out, void *ctx, Progress *pg, Err *e)
         img_free(r);
         return rc;
     }
-    UiImgResult *res = calloc(1, sizeof *res);
-    if (!res) {
-        img_free(r);
-        return err_set(e, ERR_NOMEM, "out of memory");
-    }
-    res->img = r;
-    snprintf(res->title, sizeof res->title, "%s", j->title);
-    snprintf(res->source, sizeof res->source, "%s", j->source);
-    *out = res;
-    return ERR_OK;
+    return ui_img_result_hand(out, r, j->title, j->source, e);
 }
 
 static void
