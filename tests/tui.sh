@@ -139,5 +139,14 @@ keys F10 c c
 check "Curved section"
 keys Enter
 check "curved section: place 2 or more points\|─ [0-9]* section_curve"
-keys q
+# the journal survives a crash: kill -9 the viewer, the lines are there
+tmux kill-session -t "$S" 2>/dev/null
+tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$A view samples/ch2.nii.gz --graphics none --journal $T/crash.txt; sleep 30"
+check "axial 90/180"
+keys g Enter
+check "gaussian of axial"
+pkill -KILL -f "view samples/ch2.nii.gz --graphics none --journal $T/crash.txt"
+sleep 0.3
+grep -q "anamica filter samples/ch2.nii.gz --axis axial --index 90 --op gaussian" "$T/crash.txt" \
+    && ok || bad "journal lost its line after a crash: $(cat "$T/crash.txt")"
 echo "$pass passed, $fail failed"
