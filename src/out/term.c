@@ -7,32 +7,6 @@
 #include <termios.h>
 #include <unistd.h>
 
-/* Sends q and collects the reply up to (and including) the final byte `fin`. */
-static int
-term_query(int in_fd, int out_fd, const char *q, char fin, char *buf, int len, int timeout_ms)
-{
-    if (write(out_fd, q, strlen(q)) < 0) {
-        return 0;
-    }
-    int n = 0;
-    while (n < len - 1) {
-        struct pollfd p = { in_fd, POLLIN, 0 };
-        if (poll(&p, 1, timeout_ms) <= 0) {
-            break;
-        }
-        ssize_t r = read(in_fd, buf + n, 1);
-        if (r <= 0) {
-            break;
-        }
-        n++;
-        if (buf[n - 1] == fin && n > 2) {
-            break;
-        }
-    }
-    buf[n] = '\0';
-    return n;
-}
-
 void
 term_probe(TermCaps *c, int in_fd, int out_fd, int timeout_ms)
 {
@@ -64,58 +38,78 @@ term_probe(TermCaps *c, int in_fd, int out_fd, int timeout_ms)
     raw.c_cc[VMIN] = 0;
     raw.c_cc[VTIME] = 0;
     tcsetattr(in_fd, TCSANOW, &raw);
-    char buf[128];
-    /* DA1: ESC [ ? 63 ; 1 ; 2 ; 4 ; ... c  -- attribute 4 is sixel */
-    if (term_query(in_fd, out_fd, "\033[c", 'c', buf, sizeof buf, timeout_ms) > 0) {
-        char *p = strchr(buf, '?');
-        while (p && *p) {
-            long v = strtol(p + 1, &p, 10);
-            if (v == 4) {
-                c->sixel = true;
+    /* All queries at once, DA1 last: every terminal answers DA1, and it
+     * answers in order, so DA1's reply marks the end of the replies and the
+     * queries a terminal ignores cost no timeout each.  XTSMGRAPHICS needs
+     * three parameters (registers; maximum sixel geometry); CSI 16 t gives
+     * the cell size where the kernel has no pixel size. */
+    const char *q = (c->px_w > 0 && c->px_h > 0) ? "\033[?1;1;0S\033[?2;4;0S\033[c"
+                                                   : "\033[?1;1;0S\033[?2;4;0S\033[16t\033[c";
+    char buf[512];
+    int n = 0;
+    if (write(out_fd, q, strlen(q)) > 0) {
+        for (;;) {
+            struct pollfd pfd = { in_fd, POLLIN, 0 };
+            if (n >= (int)sizeof buf - 1 || poll(&pfd, 1, timeout_ms) <= 0) {
+                break;
             }
-            if (*p != ';') {
+            ssize_t r = read(in_fd, buf + n, sizeof buf - 1 - (size_t)n);
+            if (r <= 0) {
+                break;
+            }
+            n += (int)r;
+            buf[n] = '\0';
+            /* the DA1 reply: ESC [ ? ... c */
+            char *da = strstr(buf, "\033[?");
+            bool done = false;
+            while (da && !done) {
+                char *e2 = da + 3;
+                while (*e2 && ((*e2 >= '0' && *e2 <= '9') || *e2 == ';')) {
+                    e2++;
+                }
+                done = *e2 == 'c';
+                da = done ? da : strstr(da + 1, "\033[?");
+            }
+            if (done) {
                 break;
             }
         }
     }
-    if (c->sixel) {
-        /* XTSMGRAPHICS needs three parameters: ESC [ ? 1 ; 1 ; 0 S -> ESC [ ? 1 ; 0 ; N S */
-        if (term_query(in_fd, out_fd, "\033[?1;1;0S", 'S', buf, sizeof buf, timeout_ms) > 0) {
-            char *p = strchr(buf, '?');
-            long item = p ? strtol(p + 1, &p, 10) : 0;
-            long status = (p && *p == ';') ? strtol(p + 1, &p, 10) : -1;
-            long regs = (p && *p == ';') ? strtol(p + 1, &p, 10) : 0;
-            if (item == 1 && status == 0 && regs >= 2) {
-                c->registers = regs > 256 ? 256 : (int)regs;
-            }
+    buf[n] = '\0';
+    /* parse every reply found: CSI ? Ps ... final */
+    for (char *p = strchr(buf, '\033'); p; p = strchr(p + 1, '\033')) {
+        if (p[1] != '[') {
+            continue;
         }
-    }
-    if (c->sixel) {
-        /* maximum sixel geometry: ESC [ ? 2 ; 4 ; 0 S -> ESC [ ? 2 ; 0 ; W ; H S.  xterm
-         * draws nothing at all for an image one pixel larger. */
-        if (term_query(in_fd, out_fd, "\033[?2;4;0S", 'S', buf, sizeof buf, timeout_ms) > 0) {
-            char *p = strchr(buf, '?');
-            long item = p ? strtol(p + 1, &p, 10) : 0;
-            long status = (p && *p == ';') ? strtol(p + 1, &p, 10) : -1;
-            long w = (p && *p == ';') ? strtol(p + 1, &p, 10) : 0;
-            long h = (p && *p == ';') ? strtol(p + 1, &p, 10) : 0;
-            if (item == 2 && status == 0 && w > 0 && h > 0) {
-                c->max_px_w = (int)w;
-                c->max_px_h = (int)h;
+        bool priv = p[2] == '?';
+        long v[32];
+        int nv = 0;
+        char *t = p + (priv ? 3 : 2);
+        for (;;) {
+            long x = strtol(t, &t, 10);
+            if (nv < 32) {
+                v[nv++] = x;
             }
+            if (*t != ';') {
+                break;
+            }
+            t++;
         }
-    }
-    if (c->px_w <= 0 || c->px_h <= 0) {
-        /* no pixel size from the kernel: ask the terminal for its cell size */
-        if (term_query(in_fd, out_fd, "\033[16t", 't', buf, sizeof buf, timeout_ms) > 0) {
-            char *p = strchr(buf, '[');
-            long kind = p ? strtol(p + 1, &p, 10) : 0;
-            long ch = (p && *p == ';') ? strtol(p + 1, &p, 10) : 0;
-            long cw = (p && *p == ';') ? strtol(p + 1, &p, 10) : 0;
-            if (kind == 6 && ch > 0 && cw > 0 && ch < 256 && cw < 256) {
-                c->cell_w = (int)cw;
-                c->cell_h = (int)ch;
+        char fin = *t;
+        if (priv && fin == 'c') {
+            for (int i = 1; i < nv; i++) {
+                c->sixel = c->sixel || v[i] == 4; /* DA1 attribute 4: sixel */
             }
+        } else if (priv && fin == 'S' && nv >= 3 && v[0] == 1 && v[1] == 0 && v[2] >= 2) {
+            c->registers = v[2] > 256 ? 256 : (int)v[2];
+        } else if (priv && fin == 'S' && nv >= 4 && v[0] == 2 && v[1] == 0 && v[2] > 0
+                   && v[3] > 0) {
+            c->max_px_w = (int)v[2]; /* xterm draws nothing for an image 1 pixel larger */
+            c->max_px_h = (int)v[3];
+        } else if (!priv && fin == 't' && nv >= 3 && v[0] == 6 && v[1] > 0 && v[2] > 0
+                   && v[1] < 256 && v[2] < 256) {
+            c->cell_h = (int)v[1];
+            c->cell_w = (int)v[2];
         }
     }
     tcsetattr(in_fd, TCSANOW, &old);
