@@ -139,6 +139,23 @@ keys F10 c c
 check "Curved section"
 keys Enter
 check "curved section: place 2 or more points\|─ [0-9]* section_curve"
+# the focused window's pop-up menu (F5), zoom (F6) and move (F7)
+tmux kill-session -t "$S" 2>/dev/null
+tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$A view samples/ch2.nii.gz --graphics none; sleep 30"
+check "axial 90/180"
+keys F5
+check "image window"
+check "slice_step by=1"
+keys Escape
+keys F6
+sleep 0.3
+if screen | grep -q "coronal 108/216"; then bad "F6 did not zoom the axial window"; else ok; fi
+keys F6
+check "coronal 108/216"
+keys F7
+sleep 0.3
+screen | sed -n 2p | grep -q "coronal 108/216.*axial 90/180" && ok || bad "F7 did not move axial after coronal: $(screen | sed -n 2p)"
+keys q
 # the journal survives a crash: kill -9 the viewer, the lines are there
 tmux kill-session -t "$S" 2>/dev/null
 tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$A view samples/ch2.nii.gz --graphics none --journal $T/crash.txt; sleep 30"

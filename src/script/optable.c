@@ -180,6 +180,9 @@ const MenuOp optable_ops[] = {
     { "win_stow", "stow the window in the tray", NULL, 0 },
     { "tray", "bring back a stowed window", NULL, 0 },
     { "redraw", "repaint the screen", NULL, 0 },
+    { "popup", "the pop-up menu of the focused window: what its keys do", NULL, 0 },
+    { "win_zoom", "give the focused window the whole screen, or tile again", NULL, 0 },
+    { "win_move", "move the focused window one place on in the tiling", NULL, 0 },
 };
 
 const int optable_n_ops = N(optable_ops);

@@ -78,6 +78,7 @@ typedef struct Ui {
     struct VrenBricks *bricks;  /* owned: the renderer's brick grid of vol, made once by the
                                    first rendering job (lent read-only to later ones) */
     int next_wid;
+    int zoomed;              /* wid of the window given the whole screen, 0 = tiled */
 } Ui;
 
 typedef struct UiOpts {

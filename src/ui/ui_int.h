@@ -34,6 +34,10 @@ void ui_journal(Ui *ui, const char *fmt, ...) __attribute__((format(printf, 2, 3
 int ui_menu_bar(Ui *ui, int start_entry);
 /* A dialog form (modal) adding its values to args; false when cancelled. */
 bool ui_form(Ui *ui, const MenuForm *f, UiArgs *args);
+/* A list to choose from (modal): the index chosen, or -1 (Esc). */
+int ui_choose(Ui *ui, const char *title, const char *const *lines, int n);
+/* The focused window's pop-up menu: its context's key bindings, to run one. */
+void ui_popup_menu(Ui *ui);
 /* Shows lines in a box until a key is pressed. */
 void ui_popup(Ui *ui, const char *title, const char *const *lines, int n);
 

@@ -374,6 +374,49 @@ ui_mouse(Ui *ui)
     }
 }
 
+void
+ui_popup_menu(Ui *ui)
+{
+    const Menu *m = ui->menu;
+    MenuContext ctx = ui_context(ui);
+    enum { MAXB = 64 };
+    char text[MAXB][128];
+    const char *lines[MAXB];
+    int idx[MAXB], n = 0;
+    for (int i = 0; i < m->n_binds && n < MAXB; i++) {
+        const MenuBind *b = &m->binds[i];
+        if (b->ctx != ctx && b->ctx != MENU_CTX_GLOBAL) {
+            continue;
+        }
+        char kn[KEY_NAME_MAX], args[64] = "";
+        key_to_name(b->key, kn, sizeof kn);
+        size_t al = 0;
+        for (int k = 0; k < b->n_args && al + 20 < sizeof args; k++) {
+            al += (size_t)snprintf(args + al, sizeof args - al, " %s=%s", b->args[k].name,
+                                   b->args[k].value);
+        }
+        snprintf(text[n], sizeof text[n], "%-12s %s%s: %s", kn, optable_ops[b->op].name, args,
+                 optable_ops[b->op].help);
+        lines[n] = text[n];
+        idx[n++] = i;
+    }
+    char title[64];
+    snprintf(title, sizeof title, "%s window", menu_context_name(ctx));
+    int c = ui_choose(ui, title, lines, n);
+    if (c < 0) {
+        return;
+    }
+    const MenuBind *b = &m->binds[idx[c]];
+    UiArgs a;
+    memset(&a, 0, sizeof a);
+    for (int i = 0; i < b->n_args; i++) {
+        ui_args_add(&a, b->args[i].name, b->args[i].value);
+    }
+    if (b->form < 0 || ui_form(ui, &m->forms[b->form], &a)) {
+        ui_op_run(ui, b->op, &a);
+    }
+}
+
 static void
 ui_key(Ui *ui, int ch)
 {

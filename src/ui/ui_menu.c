@@ -392,3 +392,52 @@ ui_popup(Ui *ui, const char *title, const char *const *lines, int n)
     }
     ui->relayout = true;
 }
+
+int
+ui_choose(Ui *ui, const char *title, const char *const *lines, int n)
+{
+    int w = (int)strlen(title) + 8, cur = 0;
+    for (int i = 0; i < n; i++) {
+        int l = (int)strlen(lines[i]) + 4;
+        w = l > w ? l : w;
+    }
+    w = w > COLS ? COLS : w;
+    int h = n + 2 > LINES - 2 ? LINES - 2 : n + 2;
+    int result = -1;
+    for (;;) {
+        WINDOW *win = newwin(h, w, (LINES - h) / 2, (COLS - w) / 2);
+        if (!win) {
+            break;
+        }
+        keypad(win, TRUE);
+        box(win, 0, 0);
+        mvwprintw(win, 0, 2, " %s ", title);
+        int first = cur >= h - 2 ? cur - (h - 3) : 0;
+        for (int i = first; i < n && i - first < h - 2; i++) {
+            if (i == cur) {
+                wattron(win, A_REVERSE);
+            }
+            mvwprintw(win, 1 + i - first, 1, " %-*.*s ", w - 4, w - 4, lines[i]);
+            if (i == cur) {
+                wattroff(win, A_REVERSE);
+            }
+        }
+        redrawwin(win);
+        wrefresh(win);
+        fflush(stdout);
+        KeyCode kc = ui_key_from_curses(wgetch(win));
+        delwin(win);
+        if (kc == KEYC_ESC) {
+            break;
+        } else if (kc == KEYC_ENTER) {
+            result = cur;
+            break;
+        } else if (kc == KEYC_UP && n > 0) {
+            cur = (cur + n - 1) % n;
+        } else if (kc == KEYC_DOWN && n > 0) {
+            cur = (cur + 1) % n;
+        }
+    }
+    ui->relayout = true;
+    return result;
+}

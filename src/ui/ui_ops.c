@@ -1518,6 +1518,23 @@ ui_op_run(Ui *ui, int op, UiArgs *args)
         }
     } else if (strcmp(name, "redraw") == 0) {
         ui->relayout = true;
+    } else if (strcmp(name, "popup") == 0) {
+        ui_popup_menu(ui);
+    } else if (strcmp(name, "win_zoom") == 0) {
+        ui->zoomed = (w && ui->zoomed != w->wid) ? w->wid : 0;
+        ui->relayout = true;
+    } else if (strcmp(name, "win_move") == 0) {
+        int f = ui->focus, g = -1;
+        for (int k = 1; k < ui->n_wins && g < 0; k++) {
+            int i = (f + k) % ui->n_wins;
+            g = ui->wins[i]->stowed ? -1 : i;
+        }
+        if (w && g >= 0) {
+            ui->wins[f] = ui->wins[g];
+            ui->wins[g] = w;
+            ui->focus = g;
+            ui->relayout = true;
+        }
     } else {
         /* in the table and the script, but not in the viewer yet: say so */
         ui_say(ui, "%s: not available in the viewer yet (use 'anamica %s' on the command line)",

@@ -58,6 +58,22 @@ ui_win_close(Ui *ui, int idx)
 void
 ui_layout(Ui *ui, int rows, int cols)
 {
+    for (int i = 0; i < ui->n_wins; i++) {
+        UiWin *w = ui->wins[i];
+        if (ui->zoomed && w->wid == ui->zoomed && !w->stowed) {
+            /* the zoomed window alone, on the whole area; the others hidden */
+            for (int k = 0; k < ui->n_wins; k++) {
+                ui->wins[k]->w = ui->wins[k]->h = 0;
+            }
+            w->y = 1;
+            w->x = 0;
+            w->h = rows - 3;
+            w->w = cols;
+            w->dirty = true;
+            return;
+        }
+    }
+    ui->zoomed = 0;
     int n = 0;
     for (int i = 0; i < ui->n_wins; i++) {
         n += !ui->wins[i]->stowed;
