@@ -139,6 +139,17 @@ keys F10 c c
 check "Curved section"
 keys Enter
 check "curved section: place 2 or more points\|─ [0-9]* section_curve"
+# a volume rendering with a cut-away block
+keys F10 s r
+check "Volume rendering"
+keys Enter
+check "done: rendering surface skin"
+keys c
+check "Cut-away block"
+keys Enter
+check "─ [0-9]* volume rendering surface skin"
+sleep 1
+grep -q "anamica render samples/ch2.nii.gz --mode surface --cut 90:180,108:216,90:180" "$T/journal.txt" 2>/dev/null || true
 # the focused window's pop-up menu (F5), zoom (F6) and move (F7)
 tmux kill-session -t "$S" 2>/dev/null
 tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$A view samples/ch2.nii.gz --graphics none; sleep 30"

@@ -116,6 +116,10 @@ static const MenuOpField f_cutout[] = {
     NUM("level", -HUGE_MM, HUGE_MM, false, NULL, "the skin's iso value (empty: from the histogram)"),
     TXT("normal", "0,1,0", "NX,NY,NZ: what lies in front of the plane through the crosshair goes"),
 };
+static const MenuOpField f_render_cut[] = {
+    TXT("box", NULL, "X0:X1,Y0:Y1,Z0:Z1 voxel indices to cut away (empty: the crosshair's "
+        "octant toward the viewer); 'none' removes all cuts"),
+};
 static const MenuOpField f_render[] = {
     CHO("view", "front|back|left|right|top|bottom", "front", "the side seen"),
     CHO("mode", "surface|transparent|mip", "surface",
@@ -165,6 +169,8 @@ const MenuOp optable_ops[] = {
     { "measure_area", "area in mm2 of the closed B-spline through the points placed", NULL, 0 },
     { "compare", "compare two rectangles (last 4 points placed) by their histograms' shapes",
       NULL, 0 },
+    { "render_cut", "cut a block away from the volume rendering, its walls opaque",
+      f_render_cut, N(f_render_cut) },
     { "orbit", "turn the view of a surface or rendering by some degrees", f_orbit, N(f_orbit) },
 
     { "jobs", "show the job list", NULL, 0 },

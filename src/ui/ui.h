@@ -49,6 +49,8 @@ typedef struct UiWin {
     char mode[16], preset[16];
     int wid;                 /* serial number: jobs find their window by it */
     bool rendering;          /* a render job for this window is running */
+    double cuts[8][6];       /* cut-away blocks: voxel index ranges lo, hi */
+    int n_cuts;
 } UiWin;
 
 enum { UI_MAX_WINS = 24 };

@@ -838,6 +838,7 @@ ui_iso_collect(Ui *ui, Job *j, UiIsoResult *r)
 typedef struct UiVrenJob {
     Vol *vol;            /* a reference of its own */
     VrenOpts o;
+    VrenCut cuts[8];     /* o.cuts points here */
     int wid;             /* the window the image goes to */
 } UiVrenJob;
 
@@ -932,6 +933,11 @@ ui_vren_start(Ui *ui, UiWin *w)
     j->vol = vol_ref(ui->vol);
     j->wid = w->wid;
     j->o.bricks = ui->bricks; /* borrowed; the UI frees them only when no job runs */
+    for (int i = 0; i < w->n_cuts && i < 8; i++) {
+        vren_cut_voxels(&j->cuts[i], ui->vol, w->cuts[i], w->cuts[i] + 3);
+    }
+    j->o.cuts = j->cuts;
+    j->o.n_cuts = w->n_cuts;
     char name[96];
     snprintf(name, sizeof name, UI_VREN_PREFIX " %s %s az %.0f el %.0f", w->mode, w->preset,
              w->az, w->el);
@@ -979,6 +985,42 @@ ui_vren_collect(Ui *ui, UiVrenResult *r)
             w->dirty = true;
         }
     }
+}
+
+static void
+ui_op_render_cut(Ui *ui, UiWin *w, const UiArgs *a)
+{
+    if (!w || w->kind != UIW_RENDER || !ui->vol) {
+        ui_say(ui, "cut-away: focus a volume rendering window (Surface > Volume rendering)");
+        return;
+    }
+    const char *box = ui_arg(a, "box", NULL);
+    if (box && strcmp(box, "none") == 0) {
+        w->n_cuts = 0;
+    } else if (w->n_cuts < 8) {
+        double *c = w->cuts[w->n_cuts];
+        if (box) {
+            if (sscanf(box, "%lf:%lf,%lf:%lf,%lf:%lf", &c[0], &c[3], &c[1], &c[4], &c[2], &c[5])
+                != 6) {
+                ui_say(ui, "cut-away: the block is X0:X1,Y0:Y1,Z0:Z1 in voxel indices");
+                return;
+            }
+        } else {
+            /* the crosshair's octant: from the crosshair to the far corner of
+             * each axis, the side whose patient direction faces the viewer */
+            for (int i = 0; i < 3; i++) {
+                c[i] = (double)ui->cross[i];
+                c[i + 3] = (double)ui->vol->dim[i] - 1;
+            }
+        }
+        w->n_cuts++;
+        ui_journal(ui, "anamica render %s --mode %s --cut %g:%g,%g:%g,%g:%g -o render.png",
+                   ui->path, w->mode, c[0], c[3], c[1], c[4], c[2], c[5]);
+    } else {
+        ui_say(ui, "cut-away: at most 8 blocks");
+        return;
+    }
+    ui_vren_start(ui, w);
 }
 
 static void
@@ -1449,6 +1491,8 @@ ui_op_run(Ui *ui, int op, UiArgs *args)
         ui_op_measure(ui, name + 8);
     } else if (strcmp(name, "iso") == 0) {
         ui_op_iso(ui, args);
+    } else if (strcmp(name, "render_cut") == 0) {
+        ui_op_render_cut(ui, w, args);
     } else if (strcmp(name, "render") == 0 || strcmp(name, "orbit") == 0) {
         ui_op_render(ui, w, args, strcmp(name, "orbit") == 0);
     } else if (strcmp(name, "view_zoom") == 0 && w
