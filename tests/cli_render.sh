@@ -39,5 +39,10 @@ expect 2 "$A" render "$T/sph.nii" --mode mip --cut 3:1,0:1,0:1 -o "$T/x.png"
 expect 2 "$A" render "$T/sph.nii" --preset liver -o "$T/x.png"
 expect 1 "$A" render "$T/sph.nii" --rehearse --entry 0,0,0 --target 0,0,0 --cut-size 2x2 -o "$T/r"
 expect 1 "$A" render "$T/sph.nii" --rehearse --entry 0,0,0 --target 0,0,900 --cut-size 2x2 -o "$T/r"
+# `anamica rehearse` is render --rehearse under its own name
+expect 0 "$A" rehearse samples/ch2.nii.gz --entry 0,80,30 --target 0,0,20 --rect 30,30 --steps 2 -o "$T/reh"
+[ -s "$T/reh_001.png" ] && [ -s "$T/reh_002.png" ] && ok || bad "rehearse frames missing"
+has "$T/out" "step 2 depth"
+expect 2 "$A" rehearse samples/ch2.nii.gz --entry 0,80,30 --target 0,0,20 --rect 30,30 -o "$T/r.apng"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
