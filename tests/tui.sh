@@ -150,6 +150,20 @@ keys Enter
 check "─ [0-9]* volume rendering surface skin"
 sleep 1
 grep -q "anamica render samples/ch2.nii.gz --mode surface --cut 90:180,108:216,90:180" "$T/journal.txt" 2>/dev/null || true
+# surgery rehearsal: entry placed in front, target behind it, then deeper
+tmux kill-session -t "$S" 2>/dev/null
+tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$A view samples/ch2.nii.gz --graphics none; sleep 30"
+check "axial 90/180"
+keys S-Up S-Up S-Up S-Up S-Up S-Up S-Up S-Up S-Up
+keys Enter
+keys S-Down S-Down S-Down S-Down S-Down S-Down
+keys F10 s h
+check "Surgery rehearsal"
+keys Enter
+check "─ [0-9]* rehearsal 60 mm"
+check "tissues along the path"
+keys PageDown
+check "rehearsal step 2 of 5"
 # the focused window's pop-up menu (F5), zoom (F6) and move (F7)
 tmux kill-session -t "$S" 2>/dev/null
 tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$A view samples/ch2.nii.gz --graphics none; sleep 30"

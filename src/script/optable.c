@@ -120,6 +120,14 @@ static const MenuOpField f_render_cut[] = {
     TXT("box", NULL, "X0:X1,Y0:Y1,Z0:Z1 voxel indices to cut away (empty: the crosshair's "
         "octant toward the viewer); 'none' removes all cuts"),
 };
+static const MenuOpField f_rehearse[] = {
+    NUM("width", 1, 200, false, "20", "channel width, mm"),
+    NUM("height", 1, 200, false, "20", "channel height, mm"),
+    NUM("steps", 1, 100, true, "5", "steps from the skin to the target"),
+};
+static const MenuOpField f_rehearse_step[] = {
+    NUM("by", -100, 100, true, "1", "steps deeper (+) or back (-)"),
+};
 static const MenuOpField f_render[] = {
     CHO("view", "front|back|left|right|top|bottom", "front", "the side seen"),
     CHO("mode", "surface|transparent|mip", "surface",
@@ -169,6 +177,10 @@ const MenuOp optable_ops[] = {
     { "measure_area", "area in mm2 of the closed B-spline through the points placed", NULL, 0 },
     { "compare", "compare two rectangles (last 4 points placed) by their histograms' shapes",
       NULL, 0 },
+    { "rehearse", "surgery rehearsal: a channel from the last point placed (entry) to the "
+      "crosshair (target)", f_rehearse, N(f_rehearse) },
+    { "rehearse_step", "deepen the rehearsal channel by a step (or go back)", f_rehearse_step,
+      N(f_rehearse_step) },
     { "render_cut", "cut a block away from the volume rendering, its walls opaque",
       f_render_cut, N(f_render_cut) },
     { "orbit", "turn the view of a surface or rendering by some degrees", f_orbit, N(f_orbit) },

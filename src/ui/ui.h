@@ -51,6 +51,8 @@ typedef struct UiWin {
     bool rendering;          /* a render job for this window is running */
     double cuts[8][6];       /* cut-away blocks: voxel index ranges lo, hi */
     int n_cuts;
+    void *plan;              /* owned RehearsePlan when the window is a rehearsal */
+    int step, n_steps;       /* the rehearsal's current step (1..n_steps) */
 } UiWin;
 
 enum { UI_MAX_WINS = 24 };

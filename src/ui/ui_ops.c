@@ -20,6 +20,7 @@
 #include "../alg/meas.h"
 #include "../alg/meshm.h"
 #include "../alg/rast.h"
+#include "../alg/rehearse.h"
 #include "../alg/tf.h"
 #include "../alg/vren.h"
 #include "../alg/oslice.h"
@@ -937,10 +938,22 @@ ui_vren_start(Ui *ui, UiWin *w)
         vren_cut_voxels(&j->cuts[i], ui->vol, w->cuts[i], w->cuts[i] + 3);
     }
     j->o.cuts = j->cuts;
-    j->o.n_cuts = w->n_cuts;
+    j->o.n_cuts = w->n_cuts < 8 ? w->n_cuts : 8;
+    if (w->plan && j->o.n_cuts < 8) {
+        /* the rehearsal channel down to the current step, seen along the path */
+        Err ce;
+        if (rehearse_cut(&j->cuts[j->o.n_cuts], w->plan, w->step, &ce) == ERR_OK) {
+            j->o.n_cuts++;
+        }
+    }
     char name[96];
-    snprintf(name, sizeof name, UI_VREN_PREFIX " %s %s az %.0f el %.0f", w->mode, w->preset,
-             w->az, w->el);
+    if (w->plan) {
+        snprintf(name, sizeof name, UI_VREN_PREFIX " rehearsal step %d of %d (%.1f mm)", w->step,
+                 w->n_steps, rehearse_depth(w->plan, w->step));
+    } else {
+        snprintf(name, sizeof name, UI_VREN_PREFIX " %s %s az %.0f el %.0f", w->mode, w->preset,
+                 w->az, w->el);
+    }
     Job *job = job_new(name, ui_vren_job_run, j, ui_vren_job_free, ui_vren_result_free, &e);
     if (!job) {
         ui_vren_job_free(j);
@@ -985,6 +998,84 @@ ui_vren_collect(Ui *ui, UiVrenResult *r)
             w->dirty = true;
         }
     }
+}
+
+static void
+ui_op_rehearse(Ui *ui, UiWin *w, const UiArgs *a, bool step_only)
+{
+    Err e;
+    if (step_only) {
+        if (!w || w->kind != UIW_RENDER || !w->plan) {
+            ui_say(ui, "rehearsal: focus a rehearsal window (Surface > Surgery rehearsal)");
+            return;
+        }
+        int s = w->step + (int)ui_arg_num(a, "by", 1);
+        w->step = s < 1 ? 1 : (s > w->n_steps ? w->n_steps : s);
+        ui_say(ui, "rehearsal step %d of %d: %.1f mm below the entry", w->step, w->n_steps,
+               rehearse_depth(w->plan, w->step));
+        ui_vren_start(ui, w);
+        return;
+    }
+    double entry[3][3];
+    if (!ui->vol || !ui_picks_ras(ui, 1, entry)) {
+        ui_say(ui, "rehearsal: place the entry point on the skin (Enter), then move the "
+               "crosshair to the target");
+        return;
+    }
+    double ijk[3] = { (double)ui->cross[0], (double)ui->cross[1], (double)ui->cross[2] };
+    double target[3];
+    vol_index_to_ras(ui->vol, ijk, target);
+    RehearsePlan *plan = malloc(sizeof *plan);
+    if (!plan) {
+        return;
+    }
+    int steps = (int)ui_arg_num(a, "steps", 5);
+    if (rehearse_plan(plan, ui->vol, entry[0], target, ui_arg_num(a, "width", 20),
+                      ui_arg_num(a, "height", 20), steps, &e)) {
+        ui_say(ui, "%s", e.msg);
+        free(plan);
+        return;
+    }
+    char t[80];
+    snprintf(t, sizeof t, "%d rehearsal %.0f mm", ++ui->n_results, plan->length);
+    UiWin *rw = ui_win_add(ui, UIW_RENDER, t);
+    if (!rw) {
+        free(plan);
+        return;
+    }
+    snprintf(rw->mode, sizeof rw->mode, "surface");
+    snprintf(rw->preset, sizeof rw->preset, "skin");
+    View v;
+    view_default(&v);
+    rehearse_view(&v, plan);
+    rw->az = v.az;
+    rw->el = v.el;
+    rw->zoom = 1;
+    rw->plan = plan;
+    rw->step = 1;
+    rw->n_steps = steps;
+    /* the tissues crossed: the profile along the path, as a plot */
+    double *dist = NULL, *val = NULL;
+    int n = 0;
+    if (rehearse_profile(&dist, &val, &n, ui->vol, plan, 1.0, &e) == ERR_OK && n >= 2) {
+        char pt[80];
+        snprintf(pt, sizeof pt, "%d tissues along the path", ++ui->n_results);
+        ui_plot_window(ui, pt, dist, val, n, PLOT_LINES, "depth from the entry (mm)", "value");
+    }
+    alloc_free(dist);
+    alloc_free(val);
+    for (int i = 0; i < ui->n_wins; i++) {
+        if (ui->wins[i] == rw) {
+            ui->focus = i; /* PgDn / PgUp step the rehearsal */
+        }
+    }
+    ui_relayout_now(ui);
+    ui_journal(ui, "anamica rehearse %s --entry %g,%g,%g --target %g,%g,%g --rect %g,%g "
+               "--steps %d -o rehearsal", ui->path, entry[0][0], entry[0][1], entry[0][2],
+               target[0], target[1], target[2], ui_arg_num(a, "width", 20),
+               ui_arg_num(a, "height", 20), steps);
+    ui_say(ui, "rehearsal: step 1 of %d (PgDn deeper, PgUp back)", steps);
+    ui_vren_start(ui, rw);
 }
 
 static void
@@ -1491,6 +1582,8 @@ ui_op_run(Ui *ui, int op, UiArgs *args)
         ui_op_measure(ui, name + 8);
     } else if (strcmp(name, "iso") == 0) {
         ui_op_iso(ui, args);
+    } else if (strcmp(name, "rehearse") == 0 || strcmp(name, "rehearse_step") == 0) {
+        ui_op_rehearse(ui, w, args, strcmp(name, "rehearse_step") == 0);
     } else if (strcmp(name, "render_cut") == 0) {
         ui_op_render_cut(ui, w, args);
     } else if (strcmp(name, "render") == 0 || strcmp(name, "orbit") == 0) {

@@ -42,6 +42,7 @@ ui_win_close(Ui *ui, int idx)
     free(ui->wins[idx]->plot_x);
     free(ui->wins[idx]->plot_y);
     free(ui->wins[idx]->plot_y2);
+    free(ui->wins[idx]->plan);
     if (ui->wins[idx]->mesh) {
         mesh_done(ui->wins[idx]->mesh);
         free(ui->wins[idx]->mesh);
