@@ -5,8 +5,9 @@
  * targets (tests/fuzz/corpus/) cut and mutated here, so make check fuzzes a
  * little without clang.  Inputs that crashed a libFuzzer target go to
  * tests/data/fuzzcrash/TARGET/ and are fed through the same entry point by
- * kept_crash_inputs_fail_cleanly (none so far: 2 x ~7 minutes per target
- * found no crash). */
+ * kept_crash_inputs_fail_cleanly; the menu script fuzz_menu broke (undefined
+ * behaviour: a NULL arena string when a line held many quoted strings) is
+ * kept for kept_menu_inputs_parse_cleanly. */
 #include <dirent.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -24,6 +25,8 @@
 #include "io/nii.h"
 #include "io/npy.h"
 #include "io/raw.h"
+#include "script/menu.h"
+#include "script/optable.h"
 #include "t.h"
 
 #define FUZZCRASH_LIMIT ((size_t)1 << 20)   /* 1 MiB while a test runs */
@@ -411,6 +414,47 @@ kept_crash_inputs_fail_cleanly(void)
     T_EQ(t.bad, 0);
 }
 
+/* Menu scripts kept from fuzz_menu: parsed cleanly (a menu, or errors with
+ * their line and column), never undefined behaviour (run under make sanitize). */
+static void
+kept_menu_inputs_parse_cleanly(void)
+{
+    DIR *d = opendir("tests/data/fuzzcrash/menu");
+    if (!d) {
+        t_skip("tests/data/fuzzcrash/menu is missing");
+        return;
+    }
+    struct dirent *de;
+    int n = 0;
+    static char buf[1 << 16];
+    while ((de = readdir(d)) != NULL) {
+        if (de->d_name[0] == '.') {
+            continue;
+        }
+        char path[600];
+        snprintf(path, sizeof path, "tests/data/fuzzcrash/menu/%s", de->d_name);
+        FILE *f = fopen(path, "rb");
+        size_t len = f ? fread(buf, 1, sizeof buf, f) : 0;
+        if (f) {
+            fclose(f);
+        }
+        Menu *m = NULL;
+        MenuErrors errs;
+        memset(&errs, 0, sizeof errs);
+        Err e;
+        int rc = menu_parse(&m, buf, len, path, optable_ops, optable_n_ops, &errs, &e);
+        T_CHECK(rc == ERR_OK ? m != NULL : (m == NULL && errs.n > 0));
+        if (rc) {
+            T_CONTAINS(errs.v[0].text, de->d_name);
+        }
+        menu_free(m);
+        menu_errors_free(&errs);
+        n++;
+    }
+    closedir(d);
+    T_CHECK(n >= 1);
+}
+
 void t_fuzzcrash(void);
 
 void
@@ -425,4 +469,5 @@ t_fuzzcrash(void)
     T_RUN(corpus_png_cut_and_mutated);
     T_RUN(corpus_npy_cut_and_mutated);
     T_RUN(kept_crash_inputs_fail_cleanly);
+    T_RUN(kept_menu_inputs_parse_cleanly);
 }

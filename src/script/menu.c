@@ -335,7 +335,7 @@ static char *
 menu_arena(Parser *p, size_t n)
 {
     if (p->arena_used + n > sizeof p->arena) {
-        return NULL;   /* cannot happen: lines are capped */
+        return NULL;   /* callers report it; strings give back what they do not use */
     }
     char *r = p->arena + p->arena_used;
     p->arena_used += n;
@@ -349,6 +349,7 @@ menu_tok_string(Parser *p, const char *s, size_t n, size_t *i)
     size_t start = *i;
     char *out = menu_arena(p, n - start + 1);
     if (!out) {
+        menu_err(p, (int)start + 1, "line has too many words and strings");
         return NULL;
     }
     size_t k = 0;
@@ -357,6 +358,10 @@ menu_tok_string(Parser *p, const char *s, size_t n, size_t *i)
         if (c == '"') {
             out[k] = 0;
             *i = j + 1;
+            /* reserved the rest of the line; keep only what the string used,
+             * so several strings on one line never exhaust the arena
+             * (found by fuzz_menu) */
+            p->arena_used = (size_t)(out - p->arena) + k + 1;
             return out;
         }
         if (c == '\\') {
@@ -432,6 +437,10 @@ menu_tokenize(Parser *p, const char *s, size_t n, size_t from)
             }
             size_t wend = eq ? eq : i;
             t->text = menu_arena(p, wend - st + 1);
+            if (!t->text) {
+                menu_err(p, (int)st + 1, "line has too many words and strings");
+                return false;
+            }
             memcpy(t->text, s + st, wend - st);
             t->text[wend - st] = 0;
             if (eq) {
@@ -445,6 +454,10 @@ menu_tokenize(Parser *p, const char *s, size_t n, size_t from)
                     }
                 } else {
                     t->val = menu_arena(p, i - eq);
+                    if (!t->val) {
+                        menu_err(p, (int)eq + 2, "line has too many words and strings");
+                        return false;
+                    }
                     memcpy(t->val, s + eq + 1, i - eq - 1);
                     t->val[i - eq - 1] = 0;
                 }
