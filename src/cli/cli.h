@@ -76,6 +76,18 @@ bool cli_img_opt(CliImgIn *in, char **argv, int argc, int *i);
 int cli_img_load(const CliImgIn *in, Img **out);
 extern const char *const cli_img_help;
 
+/* Output options shared by the image commands: -o/--output OUT,
+ * --window LO:HI, --repeat N, --json, --no-labels.  cli_out_opt returns 1
+ * when argv[*i] was one of them (advancing *i past a value), 0 when not,
+ * and CLI_USAGE's negation when -o has no value (the message is printed). */
+typedef struct CliOut {
+    const char *out, *window, *repeat;
+    bool json, labels;
+} CliOut;
+
+void cli_out_init(CliOut *o);
+int cli_out_opt(CliOut *o, const char *cmd, char **argv, int argc, int *i);
+
 /* Numbers. */
 bool cli_parse_double(const char *s, double *out);
 bool cli_parse_long(const char *s, long *out);

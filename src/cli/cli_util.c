@@ -278,3 +278,37 @@ cli_json_str(FILE *fp, const char *s)
     }
     fputc('"', fp);
 }
+
+void
+cli_out_init(CliOut *o)
+{
+    o->out = NULL;
+    o->window = NULL;
+    o->repeat = "1";
+    o->json = false;
+    o->labels = true;
+}
+
+int
+cli_out_opt(CliOut *o, const char *cmd, char **argv, int argc, int *i)
+{
+    const char *v;
+    if (cli_opt(argv, argc, i, "--window", &v)) {
+        o->window = v ? v : "";
+    } else if (cli_opt(argv, argc, i, "--repeat", &v)) {
+        o->repeat = v ? v : "";
+    } else if (cli_opt(argv, argc, i, "-o", &v) || cli_opt(argv, argc, i, "--output", &v)) {
+        if (!v) {
+            cli_usage(cmd, "-o needs a file name (or - for the terminal)");
+            return -CLI_USAGE;
+        }
+        o->out = v;
+    } else if (cli_flag(argv, i, "--json")) {
+        o->json = true;
+    } else if (cli_flag(argv, i, "--no-labels")) {
+        o->labels = false;
+    } else {
+        return 0;
+    }
+    return 1;
+}

@@ -60,6 +60,9 @@ CLI_COMMAND(filter, "2-D filters: gaussian, lowpass, invgauss, highpass, sobel, 
     const char *op_s = NULL, *sigma_s = NULL, *size_s = NULL, *amount_s = NULL, *comp_s = "mag";
     const char *nb_s = "4", *window_s = NULL, *threads_s = "1", *repeat_s = "1", *out = NULL, *v;
     bool json = false, labels = true;
+    CliOut oo;
+    cli_out_init(&oo);
+    int oc;
     for (int i = 1; i < argc; i++) {
         if (cli_is_help(argv[i])) {
             filter_help();
@@ -77,21 +80,12 @@ CLI_COMMAND(filter, "2-D filters: gaussian, lowpass, invgauss, highpass, sobel, 
         } else if (cli_opt(argv, argc, &i, "--neighbours", &v)
                    || cli_opt(argv, argc, &i, "--neighbors", &v)) {
             nb_s = v ? v : "";
-        } else if (cli_opt(argv, argc, &i, "--window", &v)) {
-            window_s = v ? v : "";
         } else if (cli_opt(argv, argc, &i, "--threads", &v)) {
             threads_s = v ? v : "";
-        } else if (cli_opt(argv, argc, &i, "--repeat", &v)) {
-            repeat_s = v ? v : "";
-        } else if (cli_opt(argv, argc, &i, "-o", &v) || cli_opt(argv, argc, &i, "--output", &v)) {
-            if (!v) {
-                return cli_usage("filter", "-o needs a file name (or - for the terminal)");
+        } else if ((oc = cli_out_opt(&oo, "filter", argv, argc, &i)) != 0) {
+            if (oc < 0) {
+                return -oc;
             }
-            out = v;
-        } else if (cli_flag(argv, &i, "--json")) {
-            json = true;
-        } else if (cli_flag(argv, &i, "--no-labels")) {
-            labels = false;
         } else if (cli_img_opt(&in, argv, argc, &i)) {
             continue;
         } else if (argv[i][0] == '-' && argv[i][1]) {
@@ -100,6 +94,11 @@ CLI_COMMAND(filter, "2-D filters: gaussian, lowpass, invgauss, highpass, sobel, 
             in.in.paths[in.in.n_paths++] = argv[i];
         }
     }
+    window_s = oo.window;
+    repeat_s = oo.repeat;
+    out = oo.out;
+    json = oo.json;
+    labels = oo.labels;
     if (in.in.n_paths == 0) {
         return cli_usage("filter", "no input image given");
     }

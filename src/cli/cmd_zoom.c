@@ -42,25 +42,19 @@ CLI_COMMAND(zoom, "resize a 2-D image to any size (bilinear)")
     memset(&in, 0, sizeof in);
     const char *size_s = NULL, *window_s = NULL, *repeat_s = "1", *out = NULL, *v;
     bool json = false, labels = true;
+    CliOut oo;
+    cli_out_init(&oo);
+    int oc;
     for (int i = 1; i < argc; i++) {
         if (cli_is_help(argv[i])) {
             zoom_help();
             return CLI_OK;
         } else if (cli_opt(argv, argc, &i, "--size", &v)) {
             size_s = v ? v : "";
-        } else if (cli_opt(argv, argc, &i, "--window", &v)) {
-            window_s = v ? v : "";
-        } else if (cli_opt(argv, argc, &i, "--repeat", &v)) {
-            repeat_s = v ? v : "";
-        } else if (cli_opt(argv, argc, &i, "-o", &v) || cli_opt(argv, argc, &i, "--output", &v)) {
-            if (!v) {
-                return cli_usage("zoom", "-o needs a file name (or - for the terminal)");
+        } else if ((oc = cli_out_opt(&oo, "zoom", argv, argc, &i)) != 0) {
+            if (oc < 0) {
+                return -oc;
             }
-            out = v;
-        } else if (cli_flag(argv, &i, "--json")) {
-            json = true;
-        } else if (cli_flag(argv, &i, "--no-labels")) {
-            labels = false;
         } else if (cli_img_opt(&in, argv, argc, &i)) {
             continue;
         } else if (argv[i][0] == '-' && argv[i][1]) {
@@ -69,6 +63,11 @@ CLI_COMMAND(zoom, "resize a 2-D image to any size (bilinear)")
             in.in.paths[in.in.n_paths++] = argv[i];
         }
     }
+    window_s = oo.window;
+    repeat_s = oo.repeat;
+    out = oo.out;
+    json = oo.json;
+    labels = oo.labels;
     if (in.in.n_paths == 0) {
         return cli_usage("zoom", "no input image given");
     }
