@@ -149,7 +149,6 @@ check "Cut-away block"
 keys Enter
 check "─ [0-9]* volume rendering surface skin"
 sleep 1
-grep -q "anamica render samples/ch2.nii.gz --mode surface --cut 90:180,108:216,90:180" "$T/journal.txt" 2>/dev/null || true
 # surgery rehearsal: entry placed in front, target behind it, then deeper
 tmux kill-session -t "$S" 2>/dev/null
 tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$A view samples/ch2.nii.gz --graphics none; sleep 30"
