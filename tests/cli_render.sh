@@ -43,6 +43,107 @@ expect 1 "$A" render "$T/sph.nii" --rehearse --entry 0,0,0 --target 0,0,900 --cu
 expect 0 "$A" rehearse samples/ch2.nii.gz --entry 0,80,30 --target 0,0,20 --rect 30,30 --steps 2 -o "$T/reh"
 [ -s "$T/reh_001.png" ] && [ -s "$T/reh_002.png" ] && ok || bad "rehearse frames missing"
 has "$T/out" "step 2 depth"
-expect 2 "$A" rehearse samples/ch2.nii.gz --entry 0,80,30 --target 0,0,20 --rect 30,30 -o "$T/r.apng"
+# one animated PNG when -o ends in .apng: the same frames as the numbered PNGs
+R="samples/ch2.nii.gz --entry 0,80,30 --target 0,0,20 --rect 30,30 --steps 3 --size 64x48"
+expect 0 "$A" rehearse $R -o "$T/fr"
+expect 0 "$A" rehearse $R --delay 250 -o "$T/an.apng"
+has "$T/out" "step 3 depth .* $T/an.apng frame 3"
+[ -s "$T/an.apng" ] && [ ! -e "$T/an_001.png" ] && [ ! -e "$T/an.apng_001.png" ] && ok \
+    || bad "apng: file missing, or numbered frames written"
+# stdlib only (PIL may be absent): chunks, CRCs, sequence numbers, inflated pixels
+cat >"$T/apng.py" <<'PYEOF'
+import struct, sys, zlib
+def chunks(path):
+    b = open(path, "rb").read()
+    assert b[:8] == b"\x89PNG\r\n\x1a\n", "signature"
+    p = 8
+    while p < len(b):
+        n, t = struct.unpack(">I4s", b[p:p + 8])
+        d = b[p + 8:p + 8 + n]
+        assert zlib.crc32(t + d) == struct.unpack(">I", b[p + 8 + n:p + 12 + n])[0], "crc"
+        yield t.decode(), d
+        p += 12 + n
+def unfilter(raw, w, h, bpp):
+    s, out, prev = w * bpp, [], bytearray(w * bpp)
+    for y in range(h):
+        f, r = raw[y * (s + 1)], bytearray(raw[y * (s + 1) + 1:(y + 1) * (s + 1)])
+        for i in range(s):
+            a = r[i - bpp] if i >= bpp else 0
+            c = prev[i - bpp] if i >= bpp else 0
+            u = prev[i]
+            if f == 4:
+                q = a + u - c
+                pa, pb, pc = abs(q - a), abs(q - u), abs(q - c)
+                pr = a if pa <= pb and pa <= pc else (u if pb <= pc else c)
+            else:
+                pr = [0, a, u, (a + u) // 2][f]
+            r[i] = (r[i] + pr) & 255
+        out.append(bytes(r))
+        prev = r
+    return b"".join(out)
+def frames(path):
+    fr, seq, order, info = [], [], [], {}
+    for t, d in chunks(path):
+        order.append(t)
+        if t == "IHDR":
+            w, h, _, ct = struct.unpack(">IIBB", d[:10])
+            info.update(w=w, h=h, bpp=3 if ct == 2 else 1)
+        elif t == "acTL":
+            info["n"], info["plays"] = struct.unpack(">II", d)
+        elif t == "fcTL":
+            seq.append(struct.unpack(">I", d[:4])[0])
+            info["delay"] = struct.unpack(">HH", d[20:24])
+            fr.append(b"")
+        elif t in ("IDAT", "fdAT"):
+            if t == "fdAT":
+                seq.append(struct.unpack(">I", d[:4])[0])
+                d = d[4:]
+            if not fr:
+                fr.append(b"")
+            fr[-1] += d
+    pix = [unfilter(zlib.decompress(z), info["w"], info["h"], info["bpp"]) for z in fr]
+    return pix, seq, order, info
+pix, seq, order, info = frames(sys.argv[1])
+assert seq == list(range(len(seq))), "sequence numbers %s" % seq
+assert order[0] == "IHDR" and order[1] == "acTL" and order[-1] == "IEND", order
+assert order.index("fcTL") < order.index("IDAT"), order
+assert info["n"] == len(pix) and info["plays"] == 0, info
+assert info["delay"] == (250, 1000), info["delay"]
+for k, path in enumerate(sys.argv[2:]):
+    one, _, _, i1 = frames(path)
+    assert (i1["w"], i1["h"]) == (info["w"], info["h"]) == (64, 48)
+    assert one[0] == pix[k], "frame %d differs from %s" % (k + 1, path)
+try:
+    from PIL import Image
+    im = Image.open(sys.argv[1])
+    assert getattr(im, "n_frames", 1) == len(pix), "PIL frames"
+except ImportError:
+    pass
+print("frames", len(pix))
+PYEOF
+if /usr/bin/python3 "$T/apng.py" "$T/an.apng" "$T/fr_001.png" "$T/fr_002.png" "$T/fr_003.png" \
+    >"$T/py" 2>&1; then ok; else bad "apng check: $(tail -c 300 "$T/py")"; fi
+has "$T/py" "frames 3"
+expect 0 "$A" render $R --rehearse --json -o "$T/j.apng"
+has "$T/out" '"index": 3'
+has "$T/out" '"delay_ms": 500'
+# a failed rehearsal leaves no animation behind
+expect 1 "$A" rehearse samples/ch2.nii.gz --entry 0,0,0 --target 0,0,0 --rect 2,2 -o "$T/z.apng"
+[ ! -e "$T/z.apng" ] && ok || bad "failed rehearsal left z.apng"
+expect 2 "$A" rehearse $R --delay 70000 -o "$T/d.apng"
+expect 2 "$A" render "$T/sph.nii" --mode mip --delay 100 -o "$T/x.png"
+expect 2 "$A" rehearse $R --play -o "$T/p.apng"
+has "$T/err" "needs standard output to be a terminal"
+expect 2 "$A" rehearse $R --play --json -o "$T/p.apng"
+# --play on a terminal (a pty from script(1)): frames redrawn in place
+if command -v script >/dev/null 2>&1; then
+    TERM=xterm-256color script -qec "$A rehearse $R --play --delay 1 -o $T/p" /dev/null \
+        </dev/null >"$T/play" 2>&1
+    has "$T/play" "step 3/3  depth"
+    [ -s "$T/p_003.png" ] && ok || bad "--play: frames missing"
+    n=$(/usr/bin/python3 -c "import sys; print(open(sys.argv[1], 'rb').read().count(b'\x1b8'))" \
+        "$T/play")
+    [ "$n" = 4 ] && ok || bad "--play: $n cursor restores, want 4 (3 frames + the end)"
+fi
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

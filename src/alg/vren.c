@@ -11,49 +11,7 @@
 #include "../core/alloc.h"
 #include "../core/mat.h"
 #include "../core/orient.h"
-
-#define VREN_THREADS_MAX 256
-
-struct VrenBricks {
-    int nb[3];
-    float *mn, *mx;        /* nb[0]*nb[1]*nb[2] each */
-    float *gx;             /* largest |gradient| (units per mm) the brick's samples can have */
-    float *grad;           /* NULL or 4 per voxel: the value and its central differences
-                            * in patient units (a sample reads 8 records, not 40 values) */
-};
-
-typedef struct VCut {
-    double t0, t1;
-    int axis, side;        /* the face the ray leaves by (for the wall normal) */
-    int idx;               /* which cut */
-} VCut;
-
-typedef struct VCtx {
-    const VrenOpts *o;
-    const Tf *tf;
-    Vol *v;
-    const float *vals;
-    int n[3];
-    size_t sy, sz;
-    Camera cam;
-    Mat4 to_ijk;           /* patient mm -> index */
-    double gm[3][3];       /* index gradient -> patient gradient (M^-T) */
-    double hull[2][3];     /* index box holding every active brick (not mip) */
-    bool none;             /* no brick active: every ray gives the background */
-    int nq;                /* tissues that can show: surface (value, width) or */
-    double qa[TF_TISSUES_MAX], qb[TF_TISSUES_MAX];  /* transparent (lo, hi) */
-    double step, ratio;    /* mm; step / step0 */
-    double light[3];
-    double wall_min;       /* lowest value of an opaque tissue */
-    const VrenBricks *br;
-    uint8_t *active;       /* per brick (not mip) */
-    float *bgmax;          /* per brick: gradient magnitude bound */
-    Img *img, *depth;
-    int nbands, band_rows, ntx;   /* tiles: count, side (pixels), per row */
-    atomic_int next;
-    atomic_bool stop;
-    Progress *pg;
-} VCtx;
+#include "vren_int.h"
 
 /* --- bricks ---------------------------------------------------------------- */
 
@@ -103,11 +61,13 @@ static void
 vren_bricks_slab(BCtx *c, int bz)
 {
     VrenBricks *b = c->b;
+    VrenLevel *L = &b->lv[0];
     const int *n = c->n;
+    int bs = L->bs;
     if (b->grad) {
-        int z1 = bz * VREN_BRICK + VREN_BRICK;
+        int z1 = bz * bs + bs;
         z1 = z1 > n[2] ? n[2] : z1;
-        for (int z = bz * VREN_BRICK; z < z1; z++) {
+        for (int z = bz * bs; z < z1; z++) {
             for (int y = 0; y < n[1]; y++) {
                 size_t r = (size_t)z * c->sz + (size_t)y * c->sy;
                 float *g = b->grad + 4 * r;
@@ -118,17 +78,44 @@ vren_bricks_slab(BCtx *c, int bz)
             }
         }
     }
-    for (int by = 0; by < b->nb[1]; by++) {
-        for (int bx = 0; bx < b->nb[0]; bx++) {
-            /* cells i0 in [8b, 8b + 7] read voxels i0 - 1 .. i0 + 2 */
+    if (b->cmax) {
+        int z1 = bz * bs + bs;
+        z1 = z1 > n[2] ? n[2] : z1;
+        for (int z = bz * bs; z < z1; z++) {
+            int zp = z + 1 < n[2] ? z + 1 : z;
+            for (int y = 0; y < n[1]; y++) {
+                int yp = y + 1 < n[1] ? y + 1 : y;
+                const float *r00 = c->vals + (size_t)z * c->sz + (size_t)y * c->sy;
+                const float *r10 = c->vals + (size_t)z * c->sz + (size_t)yp * c->sy;
+                const float *r01 = c->vals + (size_t)zp * c->sz + (size_t)y * c->sy;
+                const float *r11 = c->vals + (size_t)zp * c->sz + (size_t)yp * c->sy;
+                float *out = b->cmax + (size_t)z * c->sz + (size_t)y * c->sy;
+                for (int x = 0; x < n[0]; x++) {
+                    int xp = x + 1 < n[0] ? x + 1 : x;
+                    float m = r00[x];
+                    m = r00[xp] > m ? r00[xp] : m;
+                    m = r10[x] > m ? r10[x] : m;
+                    m = r10[xp] > m ? r10[xp] : m;
+                    m = r01[x] > m ? r01[x] : m;
+                    m = r01[xp] > m ? r01[xp] : m;
+                    m = r11[x] > m ? r11[x] : m;
+                    m = r11[xp] > m ? r11[xp] : m;
+                    out[x] = m;
+                }
+            }
+        }
+    }
+    for (int by = 0; by < L->nb[1]; by++) {
+        for (int bx = 0; bx < L->nb[0]; bx++) {
+            /* cells i0 in [bs b, bs b + bs - 1] read voxels i0 - 1 .. i0 + 2 */
             int lo[3], hi[3], glo[3], ghi[3], bb[3] = { bx, by, bz };
             for (int a = 0; a < 3; a++) {
-                lo[a] = bb[a] * VREN_BRICK - 1;
-                hi[a] = bb[a] * VREN_BRICK + VREN_BRICK + 1;
+                lo[a] = bb[a] * bs - 1;
+                hi[a] = bb[a] * bs + bs + 1;
                 lo[a] = lo[a] < 0 ? 0 : lo[a];
                 hi[a] = hi[a] > n[a] - 1 ? n[a] - 1 : hi[a];
-                glo[a] = bb[a] * VREN_BRICK;
-                ghi[a] = glo[a] + VREN_BRICK;
+                glo[a] = bb[a] * bs;
+                ghi[a] = glo[a] + bs;
                 ghi[a] = ghi[a] > n[a] - 1 ? n[a] - 1 : ghi[a];
             }
             float mn = INFINITY, mx = -INFINITY;
@@ -153,12 +140,46 @@ vren_bricks_slab(BCtx *c, int bz)
                     }
                 }
             }
-            size_t i = (size_t)bx + (size_t)b->nb[0] * ((size_t)by + (size_t)b->nb[1] *
+            size_t i = (size_t)bx + (size_t)L->nb[0] * ((size_t)by + (size_t)L->nb[1] *
                                                       (size_t)bz);
-            b->mn[i] = mn;
-            b->mx[i] = mx;
+            L->mn[i] = mn;
+            L->mx[i] = mx;
             /* margin for the rounding of the interpolation */
-            b->gx[i] = (float)(gx * (1 + 1e-5));
+            L->gx[i] = (float)(gx * (1 + 1e-5));
+        }
+    }
+}
+
+/* Level 1 from level 0: brick B's value and gradient ranges are exactly the
+ * union of its (up to) 8 children's, since the children's reads (apron
+ * included) cover the parent's and stay inside it. */
+static void
+vren_bricks_merge(VrenBricks *b)
+{
+    const VrenLevel *f = &b->lv[0];
+    VrenLevel *p = &b->lv[1];
+    for (int z = 0; z < p->nb[2]; z++) {
+        for (int y = 0; y < p->nb[1]; y++) {
+            for (int x = 0; x < p->nb[0]; x++) {
+                float mn = INFINITY, mx = -INFINITY, gx = 0;
+                for (int k = 0; k < 8; k++) {
+                    int cx = 2 * x + (k & 1), cy = 2 * y + ((k >> 1) & 1);
+                    int cz = 2 * z + ((k >> 2) & 1);
+                    if (cx >= f->nb[0] || cy >= f->nb[1] || cz >= f->nb[2]) {
+                        continue;
+                    }
+                    size_t i = (size_t)cx + (size_t)f->nb[0] * ((size_t)cy + (size_t)f->nb[1] *
+                                                                (size_t)cz);
+                    mn = f->mn[i] < mn ? f->mn[i] : mn;
+                    mx = f->mx[i] > mx ? f->mx[i] : mx;
+                    gx = f->gx[i] > gx ? f->gx[i] : gx;
+                }
+                size_t j = (size_t)x + (size_t)p->nb[0] * ((size_t)y + (size_t)p->nb[1] *
+                                                           (size_t)z);
+                p->mn[j] = mn;
+                p->mx[j] = mx;
+                p->gx[j] = gx;
+            }
         }
     }
 }
@@ -169,7 +190,7 @@ vren_bricks_worker(void *p)
     BCtx *c = p;
     for (;;) {
         int bz = atomic_fetch_add(&c->next, 1);
-        if (bz >= c->b->nb[2]) {
+        if (bz >= c->b->lv[0].nb[2]) {
             break;
         }
         vren_bricks_slab(c, bz);
@@ -203,21 +224,28 @@ vren_bricks_make(VrenBricks **out, Vol *v, bool grads, Err *e)
     }
     BCtx c;
     memset(&c, 0, sizeof c);
-    size_t nbt = 1;
     for (int a = 0; a < 3; a++) {
         c.n[a] = (int)v->dim[a];
-        b->nb[a] = (c.n[a] + VREN_BRICK - 1) / VREN_BRICK;
-        nbt *= (size_t)b->nb[a];
         for (int j = 0; j < 3; j++) {
             c.gm[a][j] = inv.m[j][a];
         }
     }
-    b->mn = alloc_array(nbt, sizeof *b->mn, "volume bricks", e);
-    b->mx = alloc_array(nbt, sizeof *b->mx, "volume bricks", e);
-    b->gx = alloc_array(nbt, sizeof *b->gx, "volume bricks", e);
-    if (!b->mn || !b->mx || !b->gx) {
-        vren_bricks_free(b);
-        return ERR_NOMEM;
+    for (int l = 0; l < 2; l++) {
+        VrenLevel *L = &b->lv[l];
+        L->shift = l == 0 ? 2 : 3;
+        L->bs = 1 << L->shift;
+        size_t nbt = 1;
+        for (int a = 0; a < 3; a++) {
+            L->nb[a] = (c.n[a] + L->bs - 1) / L->bs;
+            nbt *= (size_t)L->nb[a];
+        }
+        L->mn = alloc_array(nbt, sizeof *L->mn, "volume bricks", e);
+        L->mx = alloc_array(nbt, sizeof *L->mx, "volume bricks", e);
+        L->gx = alloc_array(nbt, sizeof *L->gx, "volume bricks", e);
+        if (!L->mn || !L->mx || !L->gx) {
+            vren_bricks_free(b);
+            return ERR_NOMEM;
+        }
     }
     size_t nv = vol_count(v);
     if (grads && nv <= VREN_GRAD_MAX_BYTES / (4 * sizeof(float))) {
@@ -225,6 +253,8 @@ vren_bricks_make(VrenBricks **out, Vol *v, bool grads, Err *e)
         err_clear(&e2);
         /* optional: without the memory the gradients are computed per sample */
         b->grad = alloc_array(nv, 4 * sizeof(float), "volume gradients", &e2);
+        err_clear(&e2);
+        b->cmax = alloc_array(nv, sizeof(float), "volume cell maxima", &e2);
     }
     c.b = b;
     c.vals = vals;
@@ -232,7 +262,7 @@ vren_bricks_make(VrenBricks **out, Vol *v, bool grads, Err *e)
     c.sz = (size_t)c.n[0] * (size_t)c.n[1];
     atomic_init(&c.next, 0);
     int nt = vren_threads(0);
-    nt = nt > b->nb[2] ? b->nb[2] : nt;
+    nt = nt > b->lv[0].nb[2] ? b->lv[0].nb[2] : nt;
     pthread_t th[VREN_THREADS_MAX];
     bool started[VREN_THREADS_MAX];
     for (int k = 1; k < nt; k++) {
@@ -244,6 +274,7 @@ vren_bricks_make(VrenBricks **out, Vol *v, bool grads, Err *e)
             pthread_join(th[k], NULL);
         }
     }
+    vren_bricks_merge(b);
     *out = b;
     return ERR_OK;
 }
@@ -252,10 +283,13 @@ void
 vren_bricks_free(VrenBricks *b)
 {
     if (b) {
-        alloc_free(b->mn);
-        alloc_free(b->mx);
-        alloc_free(b->gx);
+        for (int l = 0; l < 2; l++) {
+            alloc_free(b->lv[l].mn);
+            alloc_free(b->lv[l].mx);
+            alloc_free(b->lv[l].gx);
+        }
         alloc_free(b->grad);
+        alloc_free(b->cmax);
         alloc_free(b);
     }
 }
@@ -527,9 +561,9 @@ static inline int
 vren_brick_of(const VCtx *c, const int i0[3], int b[3])
 {
     for (int a = 0; a < 3; a++) {
-        b[a] = i0[a] / VREN_BRICK;
+        b[a] = i0[a] >> c->lv->shift;
     }
-    return b[0] + c->br->nb[0] * (b[1] + c->br->nb[1] * b[2]);
+    return b[0] + c->lv->nb[0] * (b[1] + c->lv->nb[1] * b[2]);
 }
 
 /* Ray parameter at which the ray (index space oi + t di) leaves brick b. */
@@ -540,14 +574,14 @@ vren_brick_exit(const VCtx *c, const int b[3], const double oi[3], const double 
     double t = INFINITY;
     for (int a = 0; a < 3; a++) {
         if (di[a] > 0) {
-            double hi = (b[a] + 1) * VREN_BRICK;
-            if (b[a] == c->br->nb[a] - 1 || hi >= c->n[a] - 1) {
+            double hi = (b[a] + 1) * c->lv->bs;
+            if (b[a] == c->lv->nb[a] - 1 || hi >= c->n[a] - 1) {
                 hi = c->n[a] - 0.5;
             }
             double ta = (hi - oi[a]) * idi[a];
             t = ta < t ? ta : t;
         } else if (di[a] < 0) {
-            double lo = b[a] * VREN_BRICK;
+            double lo = b[a] * c->lv->bs;
             if (b[a] == 0) {
                 lo = -0.5;
             }
@@ -594,19 +628,10 @@ vren_shade(const VCtx *c, const double gw[3], const double d[3], const float rgb
     }
 }
 
-/* Casts the ray through (px, py): rgb[3] (or value) and depth. */
-static void
-vren_ray(const VCtx *c, double px, double py, float *pix, float *dep)
+bool
+vren_clip(const VCtx *c, const double oi[3], const double di[3], double *t0_out,
+          double *t1_out)
 {
-    const VrenOpts *o = c->o;
-    const Tf *tf = c->tf;
-    double ow[3], d[3], oi[3], di[3];
-    camera_ray(&c->cam, px, py, ow, d);
-    mat4_apply(oi, &c->to_ijk, ow);
-    mat4_apply_dir(di, &c->to_ijk, d);
-    bool mip = tf->mode == TF_MIP;
-    double dfwd = d[0] * c->cam.fwd[0] + d[1] * c->cam.fwd[1] + d[2] * c->cam.fwd[2];
-    /* clip to the footprint */
     double t0 = -INFINITY, t1 = INFINITY;
     for (int a = 0; a < 3; a++) {
         double lo = c->hull[0][a], hi = c->hull[1][a];
@@ -628,9 +653,28 @@ vren_ray(const VCtx *c, double px, double py, float *pix, float *dep)
     if (!c->cam.perspective || t0 < 0) {
         t0 = t0 < 0 && c->cam.perspective ? 0 : t0;
     }
+    *t0_out = t0;
+    *t1_out = t1;
+    return t0 <= t1;
+}
+
+/* Casts the ray through (px, py): rgb[3] (or value) and depth. */
+static void
+vren_ray(const VCtx *c, double px, double py, float *pix, float *dep)
+{
+    const VrenOpts *o = c->o;
+    const Tf *tf = c->tf;
+    double ow[3], d[3], oi[3], di[3];
+    camera_ray(&c->cam, px, py, ow, d);
+    mat4_apply(oi, &c->to_ijk, ow);
+    mat4_apply_dir(di, &c->to_ijk, d);
+    bool mip = tf->mode == TF_MIP;
+    double dfwd = d[0] * c->cam.fwd[0] + d[1] * c->cam.fwd[1] + d[2] * c->cam.fwd[2];
+    double t0, t1;
+    bool in_hull = vren_clip(c, oi, di, &t0, &t1);
     double acc[3] = { 0, 0, 0 }, A = 0, best = -INFINITY, tbest = NAN, tdepth = NAN;
     bool any = false;
-    if (t0 <= t1 && !c->none) {
+    if (in_hull && !c->none) {
         VCut cuts[VREN_CUTS_MAX];
         int nc = 0;
         for (int k = 0; k < o->n_cuts; k++) {
@@ -702,7 +746,7 @@ vren_ray(const VCtx *c, double px, double py, float *pix, float *dep)
             int bi = vren_brick_of(c, i0, b);
             bool skip;
             if (mip) {
-                skip = !o->no_skip && c->br->mx[bi] <= best;
+                skip = !o->no_skip && c->lv->mx[bi] <= best;
             } else {
                 skip = !o->no_skip && !c->active[bi];
             }
@@ -805,7 +849,14 @@ vren_band(VCtx *c, int band)
         for (int x = x0; x < x1; x += k) {
             float pix[3], dep;
             int bw = x + k > x1 ? x1 - x : k, bh = y + k > y1 ? y1 - y : k;
-            vren_ray(c, x + 0.5 * bw, y + 0.5 * bh, pix, &dep);
+            double px = x + 0.5 * bw, py = y + 0.5 * bh;
+            if (c->fast == VREN_FAST_COMPOSITE) {
+                vren_ray_composite(c, px, py, pix, &dep);
+            } else if (c->fast == VREN_FAST_MIP) {
+                vren_ray_mip(c, px, py, pix, &dep);
+            } else {
+                vren_ray(c, px, py, pix, &dep);
+            }
             for (int yy = y; yy < y + bh; yy++) {
                 for (int xx = x; xx < x + bw; xx++) {
                     memcpy(img_px(c->img, xx, yy), pix, (size_t)nc * sizeof *pix);
@@ -1011,7 +1062,8 @@ vren_render(Img **img, Img **depth, Vol *v, const VrenOpts *o, Progress *pg, Err
         }
         c.br = own;
     }
-    size_t nbt = (size_t)c.br->nb[0] * (size_t)c.br->nb[1] * (size_t)c.br->nb[2];
+    c.lv = &c.br->lv[o->tf.mode == TF_MIP ? 1 : 0];
+    size_t nbt = (size_t)c.lv->nb[0] * (size_t)c.lv->nb[1] * (size_t)c.lv->nb[2];
     c.active = alloc_array(nbt, 1, "volume bricks", e);
     c.bgmax = alloc_array(nbt, sizeof *c.bgmax, "volume bricks", e);
     int nc = o->tf.mode == TF_MIP ? 1 : 3;
@@ -1041,12 +1093,12 @@ vren_render(Img **img, Img **depth, Vol *v, const VrenOpts *o, Progress *pg, Err
     }
     int blo[3] = { INT32_MAX, INT32_MAX, INT32_MAX }, bhi[3] = { -1, -1, -1 };
     for (size_t i = 0; i < nbt; i++) {
-        c.bgmax[i] = c.br->gx[i];
-        c.active[i] = tf_may_show(&o->tf, c.br->mn[i], c.br->mx[i], c.bgmax[i]);
+        c.bgmax[i] = c.lv->gx[i];
+        c.active[i] = tf_may_show(&o->tf, c.lv->mn[i], c.lv->mx[i], c.bgmax[i]);
         if (c.active[i]) {
-            int bb[3] = { (int)(i % (size_t)c.br->nb[0]),
-                          (int)(i / (size_t)c.br->nb[0] % (size_t)c.br->nb[1]),
-                          (int)(i / ((size_t)c.br->nb[0] * (size_t)c.br->nb[1])) };
+            int bb[3] = { (int)(i % (size_t)c.lv->nb[0]),
+                          (int)(i / (size_t)c.lv->nb[0] % (size_t)c.lv->nb[1]),
+                          (int)(i / ((size_t)c.lv->nb[0] * (size_t)c.lv->nb[1])) };
             for (int a = 0; a < 3; a++) {
                 blo[a] = bb[a] < blo[a] ? bb[a] : blo[a];
                 bhi[a] = bb[a] > bhi[a] ? bb[a] : bhi[a];
@@ -1057,15 +1109,18 @@ vren_render(Img **img, Img **depth, Vol *v, const VrenOpts *o, Progress *pg, Err
      * hull may be a little larger than the active cells, never smaller */
     c.none = o->tf.mode != TF_MIP && bhi[0] < 0;
     for (int a = 0; a < 3; a++) {
-        c.hull[0][a] = blo[a] <= 0 ? -0.5 : blo[a] * (double)VREN_BRICK - 0.5;
-        c.hull[1][a] = bhi[a] >= c.br->nb[a] - 1 ? c.n[a] - 0.5 :
-                       (bhi[a] + 1) * (double)VREN_BRICK + 0.5;
+        c.hull[0][a] = blo[a] <= 0 ? -0.5 : blo[a] * (double)c.lv->bs - 0.5;
+        c.hull[1][a] = bhi[a] >= c.lv->nb[a] - 1 ? c.n[a] - 0.5 :
+                       (bhi[a] + 1) * (double)c.lv->bs + 0.5;
         if (o->tf.mode == TF_MIP || o->no_skip || o->n_cuts > 0 || bhi[0] < 0) {
             c.hull[0][a] = -0.5;
             c.hull[1][a] = c.n[a] - 0.5;
         }
     }
     c.none = c.none && !o->no_skip && o->n_cuts == 0;
+    if ((rc = vren_fast_setup(&c, e))) {
+        goto fail;
+    }
     c.img = im;
     c.depth = dp;
     c.band_rows = o->preview * ((16 + o->preview - 1) / o->preview);
@@ -1100,6 +1155,7 @@ vren_render(Img **img, Img **depth, Vol *v, const VrenOpts *o, Progress *pg, Err
     vren_img_meta(dp, &c.cam);
     alloc_free(c.active);
     alloc_free(c.bgmax);
+    vren_fast_free(&c);
     vren_bricks_free(own);
     if (img) {
         *img = im;
@@ -1117,6 +1173,7 @@ fail:
     img_free(dp);
     alloc_free(c.active);
     alloc_free(c.bgmax);
+    vren_fast_free(&c);
     vren_bricks_free(own);
     return rc;
 }

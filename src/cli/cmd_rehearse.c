@@ -1,8 +1,6 @@
 /* cmd_rehearse.c - `anamica rehearse FILE --entry X,Y,Z --target X,Y,Z --rect W,H
- * [--steps N] -o FRAMES_PREFIX [--json]`: surgery rehearsal, the same code as
- * `anamica render --rehearse` (one implementation, two names). */
-#include <string.h>
-
+ * [--steps N] [--delay MS] [--play] -o FRAMES_PREFIX|OUT.apng [--json]`: surgery
+ * rehearsal, the same code as `anamica render --rehearse` (one implementation, two names). */
 #include "../core/alloc.h"
 #include "cli.h"
 
@@ -13,19 +11,19 @@ CLI_COMMAND(rehearse, "surgery rehearsal: a channel cut in steps from an entry t
     for (int i = 1; i < argc; i++) {
         if (cli_is_help(argv[i])) {
             printf("usage: anamica rehearse FILE --entry X,Y,Z --target X,Y,Z --rect W,H\n"
-                   "                        [--steps N] [--json] -o FRAMES_PREFIX\n\n"
+                   "                        [--steps N] [--delay MS] [--play] [--json]\n"
+                   "                        -o FRAMES_PREFIX|OUT.apng\n\n"
                    "The same as 'anamica render FILE --rehearse ...' (see its --help): a\n"
                    "rectangular channel W x H mm oriented along entry -> target, deepened in N\n"
                    "steps from the skin to the target, one rendered frame per step written as\n"
-                   "FRAMES_PREFIX_001.png ...; each step's depth and the intensity profile\n"
-                   "along the path (mm) are printed.  Animated PNG output is not available:\n"
-                   "give a prefix.\n");
+                   "FRAMES_PREFIX_001.png ..., or, when -o ends in .apng, as the frames of one\n"
+                   "animated PNG (looping, --delay MS a frame, default 500; a viewer without\n"
+                   "APNG support shows step 1).  --play then shows the frames one after\n"
+                   "another in place on the terminal (sixel where it draws it, else character\n"
+                   "cells); it needs standard output to be a terminal and excludes --json.\n"
+                   "Each step's depth and the intensity profile along the path (mm) are\n"
+                   "printed.\n");
             return CLI_OK;
-        }
-        size_t n = strlen(argv[i]);
-        if (n > 5 && strcmp(argv[i] + n - 5, ".apng") == 0) {
-            return cli_usage("rehearse", "animated PNG is not written yet; give a frame prefix "
-                             "(frames PREFIX_001.png, ...)");
         }
     }
     Err e;

@@ -4,11 +4,19 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "../alg/rehearse.h"
 #include "../alg/tf.h"
 #include "../alg/vren.h"
+#include "../alg/zoom.h"
 #include "../core/alloc.h"
+#include "../core/pix.h"
+#include "../io/rfile.h"
+#include "../out/out_apng.h"
+#include "../out/out_sixel.h"
+#include "../out/out_text.h"
+#include "../out/term.h"
 #include "cli.h"
 
 #define RENDER_CUTS_MAX 64
@@ -23,7 +31,8 @@ render_help(void)
            "                      [--cut X0:X1,Y0:Y1,Z0:Z1 ...] [--no-shade] [--depth OUT]\n"
            "                      [--json] [--repeat N] -o OUT\n"
            "       anamica render FILE --rehearse --entry X,Y,Z --target X,Y,Z\n"
-           "                      --cut-size WxH [--steps N] [--preset P] -o PREFIX\n\n"
+           "                      --cut-size WxH [--steps N] [--preset P] [--delay MS]\n"
+           "                      [--play] -o PREFIX|OUT.apng\n\n"
            "Ray casting after Levoy 1988: trilinear samples every MM along each pixel's ray,\n"
            "classified from value and gradient magnitude, Phong-shaded, composited front to\n"
            "back with opacity corrected for the step, early ray termination.\n"
@@ -43,8 +52,12 @@ render_help(void)
            "  --repeat N     render N times, report the median seconds\n"
            "  --rehearse     surgery rehearsal: a WxH mm channel from --entry toward --target\n"
            "                 (patient mm, RAS), deepened in --steps N (default 8) frames\n"
-           "                 PREFIX_001.png ...; prints each step's depth and the intensity\n"
-           "                 profile along the path (every 1 mm)\n\n%s",
+           "                 PREFIX_001.png ..., or one animated PNG when -o ends in .apng;\n"
+           "                 prints each step's depth and the intensity profile along the\n"
+           "                 path (every 1 mm)\n"
+           "  --delay MS     APNG and --play: each frame shown MS ms (default 500)\n"
+           "  --play         then play the frames in place on the terminal (sixel when it\n"
+           "                 draws it, else character cells); stdout must be a terminal\n\n%s",
            cli_input_help);
 }
 
@@ -130,23 +143,138 @@ render_nan_to(Img *im, float v)
     }
 }
 
+/* The rehearsal's options, as given. */
+typedef struct RenderReh {
+    const char *entry, *target, *rect, *steps, *delay, *out;
+    bool json, play;
+} RenderReh;
+
+/* Frames kept for --play, already encoded for the terminal. */
+typedef struct RenderPlay {
+    TermCaps tc;
+    char **buf;
+    size_t *len;
+    int n, lines;   /* lines: the most text lines one frame takes */
+} RenderPlay;
+
+static void
+render_play_free(RenderPlay *pl)
+{
+    for (int i = 0; i < pl->n; i++) {
+        free(pl->buf[i]);   /* open_memstream's buffers come from malloc */
+    }
+    alloc_free(pl->buf);
+    alloc_free(pl->len);
+}
+
+/* Encodes one frame (a caption line, then sixel or character cells) sized to
+ * two thirds of the terminal, so the frames can be redrawn in place. */
 static int
-render_rehearse(Vol *vol, VrenOpts *o, const char *entry_s, const char *target_s,
-                const char *rect_s, const char *steps_s, const char *out, bool json)
+render_play_add(RenderPlay *pl, const Img *im, int step, int steps, double depth, Err *e)
+{
+    TermCaps *tc = &pl->tc;
+    int rows = tc->rows * 2 / 3 > 3 ? tc->rows * 2 / 3 : 3;
+    char *b = NULL;
+    size_t n = 0;
+    FILE *fp = open_memstream(&b, &n);
+    if (!fp) {
+        return err_set(e, ERR_NOMEM, "--play: no memory for frame %d", step);
+    }
+    fprintf(fp, "\033[2Kstep %d/%d  depth %.2f mm\n", step, steps, depth);
+    int rc = ERR_OK, lines = 1;
+    if (tc->sixel) {
+        /* within xterm's 1000 px sixel limit */
+        int pw = tc->cell_w * tc->cols, ph = tc->cell_h * (rows - 1);
+        pw = pw > 1000 ? 1000 : pw;
+        ph = ph > 1000 ? 1000 : ph;
+        double s = fmin((double)pw / im->w, (double)ph / im->h);
+        int fw = (int)fmax(1, floor(im->w * s)), fh = (int)fmax(1, floor(im->h * s));
+        Img *fit = NULL;
+        Pix *p = NULL;
+        rc = zoom_bilinear(&fit, im, fw, fh, e);
+        if (!rc && !(p = pix_from_img(fit, 0, 255, e))) {
+            rc = e->code ? (int)e->code : ERR_NOMEM;
+        }
+        rc = rc ? rc : out_sixel_write(fp, p, 256, e);
+        lines += (fh + tc->cell_h - 1) / tc->cell_h;
+        pix_free(p);
+        img_free(fit);
+    } else {
+        Pix *p = pix_from_img(im, 0, 255, e);
+        rc = p ? out_text_write(fp, p, tc->cols - 1, rows - 1, tc->color256, e)
+               : (e->code ? (int)e->code : ERR_NOMEM);
+        pix_free(p);
+    }
+    fclose(fp);
+    if (!rc && !tc->sixel) {
+        lines = 0;
+        for (size_t i = 0; i < n; i++) {
+            lines += b[i] == '\n';
+        }
+    }
+    if (rc) {
+        free(b);
+        return rc;
+    }
+    pl->buf[pl->n] = b;
+    pl->len[pl->n] = n;
+    pl->n++;
+    pl->lines = lines > pl->lines ? lines : pl->lines;
+    return ERR_OK;
+}
+
+/* Shows the frames one after another in the same place: space is made
+ * first (so nothing scrolls), the cursor saved there and restored for each
+ * frame. */
+static void
+render_play_show(const RenderPlay *pl, int delay_ms)
+{
+    int L = pl->lines;
+    for (int i = 0; i < L; i++) {
+        fputc('\n', stdout);
+    }
+    printf("\033[%dA\0337", L);
+    for (int i = 0; i < pl->n; i++) {
+        printf("\0338");
+        fwrite(pl->buf[i], 1, pl->len[i], stdout);
+        fflush(stdout);
+        if (i + 1 < pl->n) {
+            struct timespec ts = { delay_ms / 1000, (long)(delay_ms % 1000) * 1000000L };
+            nanosleep(&ts, NULL);
+        }
+    }
+    printf("\0338\033[%dB", L);   /* the line below the frames */
+    fflush(stdout);
+}
+
+static int
+render_rehearse(Vol *vol, VrenOpts *o, const RenderReh *r)
 {
     double en[3], ta[3], rw, rh;
-    if (!entry_s || !render_parse3(entry_s, en)) {
+    if (!r->entry || !render_parse3(r->entry, en)) {
         return cli_usage("render", "--rehearse needs --entry X,Y,Z (mm)");
     }
-    if (!target_s || !render_parse3(target_s, ta)) {
+    if (!r->target || !render_parse3(r->target, ta)) {
         return cli_usage("render", "--rehearse needs --target X,Y,Z (mm)");
     }
-    if (!rect_s || !render_parse_wxh(rect_s, &rw, &rh)) {
+    if (!r->rect || !render_parse_wxh(r->rect, &rw, &rh)) {
         return cli_usage("render", "--rehearse needs --cut-size WxH (mm)");
     }
-    long steps = 8;
-    if (steps_s && (!cli_parse_long(steps_s, &steps) || steps < 1 || steps > 1000)) {
-        return cli_usage("render", "--steps '%s' is not a whole number from 1 to 1000", steps_s);
+    long steps = 8, delay = 500;
+    if (r->steps && (!cli_parse_long(r->steps, &steps) || steps < 1 || steps > 1000)) {
+        return cli_usage("render", "--steps '%s' is not a whole number from 1 to 1000", r->steps);
+    }
+    if (r->delay && (!cli_parse_long(r->delay, &delay) || delay < 0 || delay > 65535)) {
+        return cli_usage("render", "--delay '%s' is not a whole number of ms from 0 to 65535",
+                         r->delay);
+    }
+    bool apng = rfile_has_suffix(r->out, ".apng");
+    if (r->play && r->json) {
+        return cli_usage("render", "--play and --json both use standard output: give one");
+    }
+    if (r->play && !isatty(STDOUT_FILENO)) {
+        return cli_usage("render", "--play needs standard output to be a terminal; leave it "
+                         "out to write the frames only");
     }
     Err e;
     err_clear(&e);
@@ -158,40 +286,85 @@ render_rehearse(Vol *vol, VrenOpts *o, const char *entry_s, const char *target_s
     VrenCut cut;
     o->cuts = &cut;
     o->n_cuts = 1;
-    if (json) {
+    RenderPlay play;
+    memset(&play, 0, sizeof play);
+    if (r->play) {
+        term_probe(&play.tc, STDIN_FILENO, STDOUT_FILENO, 300);
+        play.buf = alloc_zero((size_t)pl.steps, sizeof *play.buf, "--play frames", &e);
+        play.len = alloc_zero((size_t)pl.steps, sizeof *play.len, "--play frames", &e);
+        if (!play.buf || !play.len) {
+            render_play_free(&play);
+            return cli_fail(&e);
+        }
+    }
+    OutApng *an = NULL;
+    int rc = CLI_OK;
+    if (r->json) {
         printf("{\"steps\": [");
     }
-    for (int s = 1; s <= pl.steps; s++) {
-        if (rehearse_cut(&cut, &pl, s, &e)) {
-            return cli_fail(&e);
-        }
+    for (int s = 1; s <= pl.steps && !rc; s++) {
         Img *im = NULL;
-        if (vren_render(&im, NULL, vol, o, NULL, &e)) {
-            return cli_fail(&e);
-        }
-        char path[4096];
-        snprintf(path, sizeof path, "%s_%03d.png", out, s);
-        int rc = cli_img_write(path, im, 0, 255, false);
-        img_free(im);
-        if (rc) {
-            return rc;
+        if (rehearse_cut(&cut, &pl, s, &e) || vren_render(&im, NULL, vol, o, NULL, &e)) {
+            rc = cli_fail(&e);
+            break;
         }
         double d = rehearse_depth(&pl, s);
-        if (json) {
+        char path[4096];
+        if (apng) {
+            /* frames are RGB (a mip frame's grey is expanded), so all match */
+            Pix *p = pix_from_img(im, 0, 255, &e);
+            if (!p || (!an && out_apng_open(&an, r->out, p->w, p->h, 3, pl.steps, (int)delay,
+                                            cli_cmdline, &e))
+                || out_apng_add(an, p, &e)) {
+                rc = cli_fail(&e);
+            }
+            pix_free(p);
+            snprintf(path, sizeof path, "%s", r->out);
+        } else {
+            snprintf(path, sizeof path, "%s_%03d.png", r->out, s);
+            rc = cli_img_write(path, im, 0, 255, false);
+        }
+        if (!rc && r->play && render_play_add(&play, im, s, pl.steps, d, &e)) {
+            rc = cli_fail(&e);
+        }
+        img_free(im);
+        if (rc) {
+            break;
+        }
+        if (r->json) {
             printf("%s{\"step\": %d, \"depth_mm\": %.3f, \"frame\": ", s > 1 ? ", " : "", s, d);
             cli_json_str(stdout, path);
+            if (apng) {
+                printf(", \"index\": %d", s);
+            }
             printf("}");
+        } else if (apng) {
+            printf("step %d depth %.2f mm %s frame %d\n", s, d, path, s);
         } else {
             printf("step %d depth %.2f mm %s\n", s, d, path);
         }
     }
+    if (an && rc) {
+        out_apng_abort(an);   /* nothing is left at -o */
+    } else if (an && out_apng_close(an, &e)) {
+        rc = cli_fail(&e);
+    }
+    if (rc) {
+        render_play_free(&play);
+        return rc;
+    }
     double *dist = NULL, *val = NULL;
     int n = 0;
     if (rehearse_profile(&dist, &val, &n, vol, &pl, 1.0, &e)) {
+        render_play_free(&play);
         return cli_fail(&e);
     }
-    if (json) {
-        printf("], \"length_mm\": %.3f, \"profile\": [", pl.length);
+    if (r->json) {
+        printf("], \"length_mm\": %.3f, ", pl.length);
+        if (apng) {
+            printf("\"delay_ms\": %ld, ", delay);
+        }
+        printf("\"profile\": [");
         for (int i = 0; i < n; i++) {
             if (isnan(val[i])) {
                 printf("%s[%.3f, null]", i ? ", " : "", dist[i]);
@@ -208,6 +381,10 @@ render_rehearse(Vol *vol, VrenOpts *o, const char *entry_s, const char *target_s
     }
     alloc_free(dist);
     alloc_free(val);
+    if (r->play) {
+        render_play_show(&play, (int)delay);
+    }
+    render_play_free(&play);
     return CLI_OK;
 }
 
@@ -219,10 +396,10 @@ CLI_COMMAND(render, "volume rendering: surface, transparent, mip, cut-aways, reh
     const char *az_s = NULL, *el_s = NULL, *roll_s = NULL, *zoom_s = NULL, *size_s = NULL;
     const char *step_s = NULL, *prev_s = NULL, *th_s = NULL, *rep_s = NULL, *out = NULL;
     const char *depth_out = NULL, *entry_s = NULL, *target_s = NULL, *rect_s = NULL;
-    const char *steps_s = NULL;
+    const char *steps_s = NULL, *delay_s = NULL;
     const char *cut_s[RENDER_CUTS_MAX];
     int n_cut = 0;
-    bool json = false, persp = false, noshade = false, rehearse = false;
+    bool json = false, persp = false, noshade = false, rehearse = false, play = false;
     for (int i = 1; i < argc; i++) {
         const char *v;
         if (cli_is_help(argv[i])) {
@@ -267,6 +444,10 @@ CLI_COMMAND(render, "volume rendering: surface, transparent, mip, cut-aways, reh
             rect_s = v;
         } else if (cli_opt(argv, argc, &i, "--steps", &v)) {
             steps_s = v;
+        } else if (cli_opt(argv, argc, &i, "--delay", &v)) {
+            delay_s = v;
+        } else if (cli_flag(argv, &i, "--play")) {
+            play = true;
         } else if (cli_opt(argv, argc, &i, "--cut", &v)) {
             if (n_cut >= RENDER_CUTS_MAX) {
                 return cli_usage("render", "at most %d --cut blocks", RENDER_CUTS_MAX);
@@ -295,6 +476,9 @@ CLI_COMMAND(render, "volume rendering: surface, transparent, mip, cut-aways, reh
     }
     if (!out) {
         return cli_usage("render", "-o OUT is required");
+    }
+    if (!rehearse && (delay_s || play)) {
+        return cli_usage("render", "--delay and --play are for --rehearse");
     }
     TfMode mode = TF_SURFACE;
     bool mode_set = mode_s != NULL;
@@ -444,7 +628,8 @@ CLI_COMMAND(render, "volume rendering: surface, transparent, mip, cut-aways, reh
     o.cuts = cuts;
     o.n_cuts = n_cut;
     if (rehearse) {
-        rc = render_rehearse(vol, &o, entry_s, target_s, rect_s, steps_s, out, json);
+        RenderReh r = { entry_s, target_s, rect_s, steps_s, delay_s, out, json, play };
+        rc = render_rehearse(vol, &o, &r);
         vol_unref(vol);
         return rc;
     }

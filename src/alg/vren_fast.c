@@ -1,0 +1,793 @@
+/* vren_fast.c - the ray loops of the common case: no cut-away blocks, every
+ * axis at least 2 voxels, and (composite modes) the per-volume gradient
+ * cache.  The same samples, classification and compositing as vren_ray in
+ * vren.c, computed in float with the value and gradient of a sample
+ * interpolated together (one 4-float record per voxel: 7 vector lerps), a
+ * ray walked brick by brick (a brick's lookup once, not per sample), a
+ * table for the specular power, and a first-hit map: per 4 x 4 pixels the
+ * part of the rays that can meet an active brick, from the active bricks'
+ * projected boxes, so a ray starts at the head's front, not at the
+ * volume's.  All of it exact in the sense of doc/vren.md: skipping changes
+ * nothing in the picture (tested against no_skip). */
+#include <math.h>
+#include <string.h>
+
+#include "../core/alloc.h"
+#include "vren_int.h"
+
+typedef float v4f __attribute__((vector_size(16)));
+
+/* ceil and floor without the libm call (x86-64's baseline has no rounding
+ * instruction); |x| is far below 2^62 here (at most VREN_SAMPLES_MAX). */
+static inline double
+vf_ceil(double x)
+{
+    double i = (double)(long long)x;
+    return i < x ? i + 1 : i;
+}
+
+static inline double
+vf_floor(double x)
+{
+    double i = (double)(long long)x;
+    return i > x ? i - 1 : i;
+}
+
+static inline v4f
+vf_load(const float *p)
+{
+    v4f r;
+    memcpy(&r, p, sizeof r);
+    return r;
+}
+
+static inline v4f
+vf_splat(float x)
+{
+    v4f r = { x, x, x, x };
+    return r;
+}
+
+/* The cell of index point p (clamped to the volume) and its fractions. */
+static inline size_t
+vf_cell(const VCtx *c, const double p[3], int i0[3], float f[3])
+{
+    for (int a = 0; a < 3; a++) {
+        double q = p[a], hi = c->n[a] - 1;
+        q = q < 0 ? 0 : (q > hi ? hi : q);
+        int i = (int)q;
+        i = i > c->n[a] - 2 ? c->n[a] - 2 : i;
+        i0[a] = i;
+        f[a] = (float)(q - i);
+    }
+    return (size_t)i0[0] + (size_t)i0[1] * c->sy + (size_t)i0[2] * c->sz;
+}
+
+/* vf_cell for a float point: clamped (border bricks) or not (bricks whose
+ * samples all lie inside [0, n - 2], vf_inner). */
+static inline size_t
+vf_cell_f(const VCtx *c, const float p[3], float f[3], bool inner)
+{
+    int i0[3];
+    for (int a = 0; a < 3; a++) {
+        float q = p[a];
+        if (!inner) {
+            float hi = (float)(c->n[a] - 1);
+            q = q < 0 ? 0 : (q > hi ? hi : q);
+        }
+        int i = (int)q;
+        if (!inner) {
+            i = i > c->n[a] - 2 ? c->n[a] - 2 : i;
+        }
+        i0[a] = i;
+        f[a] = q - (float)i;
+    }
+    return (size_t)i0[0] + (size_t)i0[1] * c->sy + (size_t)i0[2] * c->sz;
+}
+
+/* Whether every sample of brick b (and its exit plane) lies in [bs, n - 2]
+ * on each axis: no clamping needed, and float rounding at the brick's faces
+ * stays inside the volume. */
+static inline bool
+vf_inner(const VCtx *c, const int b[3])
+{
+    for (int a = 0; a < 3; a++) {
+        if (b[a] == 0 || (b[a] + 1) * c->lv->bs > c->n[a] - 2) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/* Value and gradient (patient units per mm) at a cell: the trilinear
+ * interpolation of the 8 cached records. */
+static inline v4f
+vf_record(const VCtx *c, size_t at, const float f[3])
+{
+    const float *r = c->br->grad + 4 * at;
+    size_t dy = 4 * c->sy, dz = 4 * c->sz;
+    v4f fx = vf_splat(f[0]), fy = vf_splat(f[1]), fz = vf_splat(f[2]);
+    v4f a0 = vf_load(r), a1 = vf_load(r + 4);
+    v4f b0 = vf_load(r + dy), b1 = vf_load(r + dy + 4);
+    v4f c0 = vf_load(r + dz), c1 = vf_load(r + dz + 4);
+    v4f d0 = vf_load(r + dz + dy), d1 = vf_load(r + dz + dy + 4);
+    v4f x00 = a0 + fx * (a1 - a0), x10 = b0 + fx * (b1 - b0);
+    v4f x01 = c0 + fx * (c1 - c0), x11 = d0 + fx * (d1 - d0);
+    v4f y0 = x00 + fy * (x10 - x00), y1 = x01 + fy * (x11 - x01);
+    return y0 + fz * (y1 - y0);
+}
+
+/* The ray's records VF_AHEAD samples on are asked for early: a sample's 4
+ * cache lines are rarely in the cache yet, and the walk is predictable. */
+#define VF_AHEAD 4
+
+static inline void
+vf_prefetch(const VCtx *c, const double oi[3], const double di[3], double t)
+{
+    size_t at = 0, st[3] = { 1, c->sy, c->sz };
+    for (int a = 0; a < 3; a++) {
+        double q = oi[a] + t * di[a], hi = c->n[a] - 2;
+        q = q < 0 ? 0 : (q > hi ? hi : q);
+        at += (size_t)q * st[a];
+    }
+    const float *r = c->br->grad + 4 * at;
+    __builtin_prefetch(r);
+    __builtin_prefetch(r + 4 * c->sy);
+    __builtin_prefetch(r + 4 * c->sz);
+    __builtin_prefetch(r + 4 * (c->sy + c->sz));
+}
+
+/* The value alone from the plain floats (mip: a quarter of the memory). */
+static inline float
+vf_value(const VCtx *c, size_t at, const float f[3])
+{
+    const float *q = c->vals + at;
+    size_t dy = c->sy, dz = c->sz;
+    float c00 = q[0] + f[0] * (q[1] - q[0]);
+    float c10 = q[dy] + f[0] * (q[dy + 1] - q[dy]);
+    float c01 = q[dz] + f[0] * (q[dz + 1] - q[dz]);
+    float c11 = q[dz + dy] + f[0] * (q[dz + dy + 1] - q[dz + dy]);
+    float c0 = c00 + f[1] * (c10 - c00);
+    float c1 = c01 + f[1] * (c11 - c01);
+    return c0 + f[2] * (c1 - c0);
+}
+
+static inline int
+vf_brick(const VCtx *c, const int i0[3], int b[3])
+{
+    for (int a = 0; a < 3; a++) {
+        b[a] = i0[a] >> c->lv->shift;
+    }
+    return b[0] + c->lv->nb[0] * (b[1] + c->lv->nb[1] * b[2]);
+}
+
+/* Ray parameter at which the ray leaves brick b (the same planes as
+ * vren_brick_exit in vren.c). */
+static inline double
+vf_brick_exit(const VCtx *c, const int b[3], const double oi[3], const double idi[3],
+              const double di[3])
+{
+    double t = INFINITY;
+    for (int a = 0; a < 3; a++) {
+        if (di[a] > 0) {
+            double hi = (b[a] + 1) * c->lv->bs;
+            if (b[a] == c->lv->nb[a] - 1 || hi >= c->n[a] - 1) {
+                hi = c->n[a] - 0.5;
+            }
+            double ta = (hi - oi[a]) * idi[a];
+            t = ta < t ? ta : t;
+        } else if (di[a] < 0) {
+            double lo = b[a] == 0 ? -0.5 : b[a] * c->lv->bs;
+            double ta = (lo - oi[a]) * idi[a];
+            t = ta < t ? ta : t;
+        }
+    }
+    return t;
+}
+
+/* Whether a sample of value f with |gradient| <= gb can show (vren_may). */
+static inline bool
+vf_may(const VCtx *c, float f, float gb)
+{
+    if (c->tf->mode == TF_SURFACE) {
+        for (int i = 0; i < c->nq; i++) {
+            if (fabsf((float)c->qa[i] - f) <= (float)c->qb[i] * gb) {
+                return true;
+            }
+        }
+        return false;
+    }
+    if (!(gb > 0)) {
+        return false;
+    }
+    for (int i = 0; i < c->nq; i++) {
+        if (f >= (float)c->qa[i] && f <= (float)c->qb[i]) {
+            return true;
+        }
+    }
+    return false;
+}
+
+/* tf_classify in float: opacity, and the colour in rgb. */
+static inline float
+vf_classify(const VCtx *c, float f, float g, const float **rgb)
+{
+    const Tf *tf = c->tf;
+    if (tf->mode == TF_SURFACE) {
+        float keep = 1, best = 0;
+        for (int i = 0; i < c->nq; i++) {
+            float d = fabsf((float)c->qa[i] - f), rg = (float)c->qb[i] * g, a;
+            if (rg > 0) {
+                a = d <= rg ? c->qop[i] * (1 - d / rg) : 0;
+            } else {
+                a = d == 0 ? c->qop[i] : 0;
+            }
+            if (a > best) {
+                best = a;
+                *rgb = c->qrgb[i];
+            }
+            keep *= 1 - a;
+        }
+        return 1 - keep;
+    }
+    int n = tf->n;
+    if (f < c->tv[0] || f > c->tv[n - 1]) {
+        return 0;
+    }
+    int i = 0;
+    while (i + 1 < n - 1 && f > c->tv[i + 1]) {
+        i++;
+    }
+    int j = i + 1 < n ? i + 1 : i;
+    float span = c->tv[j] - c->tv[i];
+    float u = span > 0 ? (f - c->tv[i]) / span : 0;
+    float op = c->top[i] + u * (c->top[j] - c->top[i]);
+    *rgb = u < 0.5f ? tf->t[i].rgb : tf->t[j].rgb;
+    float gw = g / (float)tf->grad_ref;
+    op *= gw < 1 ? gw : 1;
+    if (tf->grad_max > 0) {
+        float hw = 2 - 2 * g / (float)tf->grad_max;
+        op *= hw < 0 ? 0 : (hw > 1 ? 1 : hw);
+    }
+    return op;
+}
+
+/* Phong (shade_terms) with the gradient g (|g| = gl) and view vector v. */
+static inline void
+vf_shade(const VCtx *c, v4f s, float gl, const float v[3], const float l[3],
+         const float rgb[3], float out[3])
+{
+    const Shade *sh = &c->o->shade;
+    float n[3];
+    if (gl > 0 && isfinite(gl)) {
+        float k = -1 / gl;
+        n[0] = s[1] * k;
+        n[1] = s[2] * k;
+        n[2] = s[3] * k;
+        if (n[0] * v[0] + n[1] * v[1] + n[2] * v[2] < 0) {
+            n[0] = -n[0];
+            n[1] = -n[1];
+            n[2] = -n[2];
+        }
+    } else {
+        /* flat region: lit as facing the viewer (as vren_shade) */
+        n[0] = v[0];
+        n[1] = v[1];
+        n[2] = v[2];
+    }
+    float ndl = n[0] * l[0] + n[1] * l[1] + n[2] * l[2];
+    float spec = 0;
+    if (ndl > 0) {
+        float rv = (2 * ndl * n[0] - l[0]) * v[0] + (2 * ndl * n[1] - l[1]) * v[1] +
+                   (2 * ndl * n[2] - l[2]) * v[2];
+        if (rv > 0) {
+            float x = (rv < 1 ? rv : 1) * VREN_SPEC_N;
+            int i = (int)x;
+            float u = x - (float)i;
+            spec = c->spec[i] + u * (c->spec[i + 1] - c->spec[i]);
+        }
+    }
+    float dif = (float)sh->ambient + (float)sh->diffuse * (ndl > 0 ? ndl : 0);
+    for (int k = 0; k < 3; k++) {
+        out[k] = rgb[k] * dif + 255.0f * spec;
+    }
+}
+
+/* A ray's walk through the bricks (Amanatides and Woo's grid traversal at
+ * brick level): the brick, and per axis the ray parameter of the next brick
+ * face and the parameter between faces.  A sample belongs to the brick whose
+ * parameter interval holds it; at a shared face both bricks' value and
+ * gradient ranges hold the face's values (the aprons), so rounding there
+ * cannot hide a sample. */
+typedef struct VfWalk {
+    int b[3], s[3], last[3];
+    long long bi, stride[3];
+    double tmax[3], tdel[3];
+} VfWalk;
+
+static inline void
+vf_walk_init(const VCtx *c, VfWalk *w, const double p[3], const double oi[3],
+             const double di[3], const double idi[3])
+{
+    const VrenLevel *L = c->lv;
+    w->stride[0] = 1;
+    w->stride[1] = L->nb[0];
+    w->stride[2] = (long long)L->nb[0] * L->nb[1];
+    w->bi = 0;
+    for (int a = 0; a < 3; a++) {
+        double q = p[a], hi = c->n[a] - 1;
+        q = q < 0 ? 0 : (q > hi ? hi : q);
+        int i = (int)q;
+        i = i > c->n[a] - 2 ? c->n[a] - 2 : i;
+        int b = i >> L->shift;
+        w->b[a] = b;
+        w->last[a] = (c->n[a] - 2) >> L->shift;
+        w->bi += b * w->stride[a];
+        w->tmax[a] = INFINITY;
+        w->tdel[a] = INFINITY;
+        w->s[a] = di[a] > 0 ? 1 : -1;
+        if (di[a] > 0 && b < w->last[a]) {
+            w->tmax[a] = ((double)(b + 1) * L->bs - oi[a]) * idi[a];
+            w->tdel[a] = L->bs * idi[a];
+        } else if (di[a] < 0 && b > 0) {
+            w->tmax[a] = ((double)b * L->bs - oi[a]) * idi[a];
+            w->tdel[a] = -L->bs * idi[a];
+        }
+    }
+}
+
+static inline double
+vf_walk_exit(const VfWalk *w)
+{
+    double t = w->tmax[0] < w->tmax[1] ? w->tmax[0] : w->tmax[1];
+    return t < w->tmax[2] ? t : w->tmax[2];
+}
+
+/* To the next brick; false when the ray leaves the grid. */
+static inline bool
+vf_walk_next(const VCtx *c, VfWalk *w)
+{
+    int a = w->tmax[0] < w->tmax[1] ? (w->tmax[0] < w->tmax[2] ? 0 : 2)
+                                    : (w->tmax[1] < w->tmax[2] ? 1 : 2);
+    if (!(w->tmax[a] < INFINITY)) {
+        return false;
+    }
+    w->b[a] += w->s[a];
+    w->bi += w->s[a] * w->stride[a];
+    if ((w->s[a] > 0 && w->b[a] >= w->last[a]) || (w->s[a] < 0 && w->b[a] <= 0)) {
+        w->tmax[a] = INFINITY;   /* the grid's last brick on this axis */
+    } else {
+        w->tmax[a] += w->tdel[a];
+    }
+    (void)c;
+    return true;
+}
+
+/* The ray's interval from the first-hit map (cell of the pixel point). */
+static inline void
+vf_fh_clip(const VCtx *c, double px, double py, double *t0, double *t1)
+{
+    if (!c->fh) {
+        return;
+    }
+    int cx = (int)(px / VREN_FH_CELL), cy = (int)(py / VREN_FH_CELL);
+    cx = cx < 0 ? 0 : (cx >= c->fhw ? c->fhw - 1 : cx);
+    cy = cy < 0 ? 0 : (cy >= c->fhh ? c->fhh - 1 : cy);
+    const float *q = c->fh + 2 * ((size_t)cy * (size_t)c->fhw + (size_t)cx);
+    *t0 = q[0] > *t0 ? q[0] : *t0;
+    *t1 = q[1] < *t1 ? q[1] : *t1;
+}
+
+/* The ray through (px, py) in world (direction d) and index space (oi, di):
+ * orthographic rays from the frame's linear map, others by camera_ray. */
+static inline void
+vf_ray(const VCtx *c, double px, double py, double d[3], double oi[3], double di[3])
+{
+    if (!c->cam.perspective) {
+        for (int a = 0; a < 3; a++) {
+            d[a] = c->cam.fwd[a];
+            oi[a] = c->ro[a] + px * c->rx[a] + py * c->ry[a];
+            di[a] = c->rd[a];
+        }
+        return;
+    }
+    double ow[3];
+    camera_ray(&c->cam, px, py, ow, d);
+    mat4_apply(oi, &c->to_ijk, ow);
+    mat4_apply_dir(di, &c->to_ijk, d);
+}
+
+void
+vren_ray_composite(const VCtx *c, double px, double py, float *pix, float *dep)
+{
+    const VrenOpts *o = c->o;
+    double d[3], oi[3], di[3];
+    vf_ray(c, px, py, d, oi, di);
+    double dfwd = d[0] * c->cam.fwd[0] + d[1] * c->cam.fwd[1] + d[2] * c->cam.fwd[2];
+    double t0, t1;
+    bool in = vren_clip(c, oi, di, &t0, &t1);
+    vf_fh_clip(c, px, py, &t0, &t1);
+    float acc[3] = { 0, 0, 0 }, A = 0;
+    double tdepth = NAN;
+    if (in && !c->none && t0 <= t1) {
+        float v[3] = { (float)-d[0], (float)-d[1], (float)-d[2] };
+        float l[3] = { (float)c->light[0], (float)c->light[1], (float)c->light[2] };
+        double step = c->step, istep = 1.0 / step;
+        double idi[3] = { di[0] != 0 ? 1.0 / di[0] : 0, di[1] != 0 ? 1.0 / di[1] : 0,
+                          di[2] != 0 ? 1.0 / di[2] : 0 };
+        double kk = vf_ceil(t0 / step), kend = vf_floor(t1 / step);
+        float ert = (float)o->ert, ratio = (float)c->ratio;
+        bool shading = o->shading;
+        VfWalk wk;
+        {
+            double t = kk * step;
+            double p[3] = { oi[0] + t * di[0], oi[1] + t * di[1], oi[2] + t * di[2] };
+            vf_walk_init(c, &wk, p, oi, di, idi);
+        }
+        while (kk <= kend) {
+            double te = vf_walk_exit(&wk);
+            double tn = te < INFINITY ? vf_ceil(te * istep) : kend + 1;
+            tn = tn < kend + 1 ? tn : kend + 1;
+            long long bi = wk.bi;
+            bool inner = vf_inner(c, wk.b);
+            bool more = vf_walk_next(c, &wk);
+            if (tn <= kk || (!o->no_skip && !c->active[bi])) {
+                kk = tn > kk ? tn : kk;
+                if (!more) {
+                    break;
+                }
+                continue;
+            }
+            float gb = c->bgmax[bi];
+            int ns = (int)(tn - kk);
+            size_t at;
+            float fr[3];
+            double t = kk * step;
+            float p0[3] = { (float)(oi[0] + t * di[0]), (float)(oi[1] + t * di[1]),
+                            (float)(oi[2] + t * di[2]) };            float dp[3] = { (float)(di[0] * step), (float)(di[1] * step),
+                            (float)(di[2] * step) };
+            for (int j = 0; j < ns; j++) {
+                float q[3] = { p0[0] + (float)j * dp[0], p0[1] + (float)j * dp[1],
+                               p0[2] + (float)j * dp[2] };
+                at = vf_cell_f(c, q, fr, inner);
+                v4f s = vf_record(c, at, fr);
+                float f = s[0];
+                if (!vf_may(c, f, gb)) {
+                    continue;
+                }
+                float gl = sqrtf(s[1] * s[1] + s[2] * s[2] + s[3] * s[3]);
+                const float *rgb = NULL;
+                float a = vf_classify(c, f, gl, &rgb);
+                if (!(a > 0)) {
+                    continue;
+                }
+                if (ratio != 1.0f) {
+                    a = a >= 1 ? 1 : 1 - expf(log1pf(-a) * ratio);
+                }
+                float col[3];
+                if (shading) {
+                    vf_shade(c, s, gl, v, l, rgb, col);
+                } else {
+                    memcpy(col, rgb, sizeof col);
+                }
+                float w = (1 - A) * a;
+                acc[0] += w * col[0];
+                acc[1] += w * col[1];
+                acc[2] += w * col[2];
+                A += w;
+                if (A >= 0.5f && isnan(tdepth)) {
+                    tdepth = (kk + j) * step;
+                }
+                if (A >= ert) {
+                    goto done;
+                }
+            }
+            kk = tn;
+            if (!more) {
+                break;
+            }
+        }
+    }
+done:
+    for (int k = 0; k < 3; k++) {
+        float x = acc[k] + (1 - A) * o->bg[k];
+        pix[k] = x > 255 ? 255 : (x < 0 ? 0 : x);
+    }
+    if (dep) {
+        *dep = isnan(tdepth) ? NAN : (float)(tdepth * dfwd);
+    }
+}
+
+void
+vren_ray_mip(const VCtx *c, double px, double py, float *pix, float *dep)
+{
+    const VrenOpts *o = c->o;
+    double d[3], oi[3], di[3];
+    vf_ray(c, px, py, d, oi, di);
+    double dfwd = d[0] * c->cam.fwd[0] + d[1] * c->cam.fwd[1] + d[2] * c->cam.fwd[2];
+    double t0, t1;
+    bool in = vren_clip(c, oi, di, &t0, &t1);
+    float best = -INFINITY;
+    double tbest = NAN;
+    bool any = false;
+    if (in) {
+        double step = c->step, istep = 1.0 / step;
+        double idi[3] = { di[0] != 0 ? 1.0 / di[0] : 0, di[1] != 0 ? 1.0 / di[1] : 0,
+                          di[2] != 0 ? 1.0 / di[2] : 0 };
+        double kk = vf_ceil(t0 / step), kend = vf_floor(t1 / step);
+        const float *bmx = c->lv->mx, *cmax = c->br->cmax;
+        VfWalk wk;
+        if (kk <= kend) {
+            double t = kk * step;
+            double p[3] = { oi[0] + t * di[0], oi[1] + t * di[1], oi[2] + t * di[2] };
+            vf_walk_init(c, &wk, p, oi, di, idi);
+            any = true;
+        }
+        while (kk <= kend) {
+            double te = vf_walk_exit(&wk);
+            double tn = te < INFINITY ? vf_ceil(te * istep) : kend + 1;
+            tn = tn < kend + 1 ? tn : kend + 1;
+            long long bi = wk.bi;
+            bool inner = vf_inner(c, wk.b);
+            bool more = vf_walk_next(c, &wk);
+            if (tn <= kk || (!o->no_skip && bmx[bi] <= best)) {
+                kk = tn > kk ? tn : kk;
+                if (!more) {
+                    break;
+                }
+                continue;
+            }
+            int ns = (int)(tn - kk);
+            size_t at;
+            float fr[3];
+            double t = kk * step;
+            float p0[3] = { (float)(oi[0] + t * di[0]), (float)(oi[1] + t * di[1]),
+                            (float)(oi[2] + t * di[2]) };            float dp[3] = { (float)(di[0] * step), (float)(di[1] * step),
+                            (float)(di[2] * step) };
+            for (int j = 0; j < ns; j++) {
+                float q[3] = { p0[0] + (float)j * dp[0], p0[1] + (float)j * dp[1],
+                               p0[2] + (float)j * dp[2] };
+                at = vf_cell_f(c, q, fr, inner);
+                if (cmax && cmax[at] <= best) {
+                    continue;
+                }
+                float f = vf_value(c, at, fr);
+                if (f > best) {
+                    best = f;
+                    tbest = (kk + j) * step;
+                }
+            }
+            kk = tn;
+            if (!more) {
+                break;
+            }
+        }
+    }
+    pix[0] = (any && best > -INFINITY) ? best : NAN;
+    if (dep) {
+        *dep = isnan(tbest) ? NAN : (float)(tbest * dfwd);
+    }
+}
+
+/* --- per frame ------------------------------------------------------------------ */
+
+/* The first-hit map: for every active brick, the box its samples can lie
+ * in (index [8b - 0.5, 8b + 8.5], within the footprint) projected to the
+ * screen; its cells keep the smallest entry and largest exit bound of the
+ * ray parameter (orthographic: the corners' depths, exact bounds since the
+ * depth is linear; perspective: the distance to the box's centre -/+ its
+ * half-diagonal).  A ray outside every active brick's box gets an empty
+ * interval.  Conservative: never cuts a sample that an active brick holds. */
+static int
+vf_fh_build(VCtx *c, Err *e)
+{
+    int w = c->o->view.w, h = c->o->view.h;
+    c->fhw = (w + VREN_FH_CELL - 1) / VREN_FH_CELL;
+    c->fhh = (h + VREN_FH_CELL - 1) / VREN_FH_CELL;
+    size_t nc = (size_t)c->fhw * (size_t)c->fhh;
+    c->fh = alloc_array(nc, 2 * sizeof(float), "first-hit map", e);
+    if (!c->fh) {
+        return ERR_NOMEM;
+    }
+    for (size_t i = 0; i < nc; i++) {
+        c->fh[2 * i] = INFINITY;
+        c->fh[2 * i + 1] = -INFINITY;
+    }
+    const int *nb = c->lv->nb;
+    const Mat4 *m = &c->v->ijk_to_ras;
+    /* orthographic: screen x, y and depth as affine maps of the index */
+    double pa[3][4];
+    if (!c->cam.perspective) {
+        double q0[3] = { 0, 0, 0 }, w0[3], s0[3];
+        mat4_apply(w0, m, q0);
+        camera_project(&c->cam, w0, s0);
+        for (int a = 0; a < 3; a++) {
+            double q[3] = { a == 0, a == 1, a == 2 }, w1[3], s1[3];
+            mat4_apply(w1, m, q);
+            camera_project(&c->cam, w1, s1);
+            for (int j = 0; j < 3; j++) {
+                pa[j][a] = s1[j] - s0[j];
+            }
+        }
+        for (int j = 0; j < 3; j++) {
+            pa[j][3] = s0[j];
+        }
+    }
+    for (int bz = 0; bz < nb[2]; bz++) {
+        for (int by = 0; by < nb[1]; by++) {
+            for (int bx = 0; bx < nb[0]; bx++) {
+                size_t bi = (size_t)bx + (size_t)nb[0] * ((size_t)by + (size_t)nb[1] *
+                                                          (size_t)bz);
+                if (!c->active[bi]) {
+                    continue;
+                }
+                int bb[3] = { bx, by, bz };
+                double lo[3], hi[3];
+                for (int a = 0; a < 3; a++) {
+                    lo[a] = bb[a] * (double)c->lv->bs - 0.5;
+                    hi[a] = lo[a] + c->lv->bs + 1.0;
+                    lo[a] = lo[a] < -0.5 ? -0.5 : lo[a];
+                    hi[a] = hi[a] > c->n[a] - 0.5 ? c->n[a] - 0.5 : hi[a];
+                }
+                double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+                double zmin = INFINITY, zmax = -INFINITY, ctr[3] = { 0, 0, 0 };
+                bool behind = false;
+                if (!c->cam.perspective) {
+                    /* screen x, y and depth are affine in the index: the box's
+                     * extremes are per-axis choices of lo or hi */
+                    double r[3][2];
+                    for (int j = 0; j < 3; j++) {
+                        r[j][0] = r[j][1] = pa[j][3];
+                        for (int a = 0; a < 3; a++) {
+                            double u = pa[j][a] * lo[a], w2 = pa[j][a] * hi[a];
+                            r[j][0] += u < w2 ? u : w2;
+                            r[j][1] += u < w2 ? w2 : u;
+                        }
+                    }
+                    xmin = r[0][0];
+                    xmax = r[0][1];
+                    ymin = r[1][0];
+                    ymax = r[1][1];
+                    zmin = r[2][0];
+                    zmax = r[2][1];
+                }
+                for (int k = 0; k < 8 && c->cam.perspective; k++) {
+                    double q[3] = { k & 1 ? hi[0] : lo[0], k & 2 ? hi[1] : lo[1],
+                                    k & 4 ? hi[2] : lo[2] };
+                    double pw[3], s[3];
+                    mat4_apply(pw, m, q);
+                    camera_project(&c->cam, pw, s);
+                    for (int a = 0; a < 3; a++) {
+                        ctr[a] += pw[a] / 8;
+                    }
+                    if (!(isfinite(s[0]) && isfinite(s[1]))) {
+                        behind = true;
+                        continue;
+                    }
+                    xmin = s[0] < xmin ? s[0] : xmin;
+                    xmax = s[0] > xmax ? s[0] : xmax;
+                    ymin = s[1] < ymin ? s[1] : ymin;
+                    ymax = s[1] > ymax ? s[1] : ymax;
+                    zmin = s[2] < zmin ? s[2] : zmin;
+                    zmax = s[2] > zmax ? s[2] : zmax;
+                }
+                double ta = zmin, tb = zmax;
+                if (c->cam.perspective) {
+                    double rr = 0, dd = 0;
+                    for (int k = 0; k < 8; k++) {
+                        double q[3] = { k & 1 ? hi[0] : lo[0], k & 2 ? hi[1] : lo[1],
+                                        k & 4 ? hi[2] : lo[2] }, pw[3];
+                        mat4_apply(pw, m, q);
+                        double r2 = 0;
+                        for (int a = 0; a < 3; a++) {
+                            r2 += (pw[a] - ctr[a]) * (pw[a] - ctr[a]);
+                        }
+                        rr = r2 > rr ? r2 : rr;
+                    }
+                    for (int a = 0; a < 3; a++) {
+                        dd += (ctr[a] - c->cam.eye[a]) * (ctr[a] - c->cam.eye[a]);
+                    }
+                    ta = sqrt(dd) - sqrt(rr);
+                    tb = sqrt(dd) + sqrt(rr);
+                }
+                /* margins for the rounding of rays and projections */
+                ta -= 1e-3 * (1 + fabs(ta));
+                tb += 1e-3 * (1 + fabs(tb));
+                int x0, x1, y0, y1;
+                if (behind) {
+                    x0 = y0 = 0;
+                    x1 = c->fhw - 1;
+                    y1 = c->fhh - 1;
+                } else {
+                    /* a ray at px in [x, x + 1) uses the cell of floor(px): one
+                     * pixel of margin either side */
+                    x0 = (int)floor((xmin - 1) / VREN_FH_CELL);
+                    x1 = (int)floor((xmax + 1) / VREN_FH_CELL);
+                    y0 = (int)floor((ymin - 1) / VREN_FH_CELL);
+                    y1 = (int)floor((ymax + 1) / VREN_FH_CELL);
+                    x0 = x0 < 0 ? 0 : x0;
+                    y0 = y0 < 0 ? 0 : y0;
+                    x1 = x1 >= c->fhw ? c->fhw - 1 : x1;
+                    y1 = y1 >= c->fhh ? c->fhh - 1 : y1;
+                }
+                float fa = (float)ta, fb = (float)tb;
+                /* float rounding: outward */
+                fa = (double)fa > ta ? nextafterf(fa, -INFINITY) : fa;
+                fb = (double)fb < tb ? nextafterf(fb, INFINITY) : fb;
+                for (int y = y0; y <= y1; y++) {
+                    float *q = c->fh + 2 * ((size_t)y * (size_t)c->fhw);
+                    for (int x = x0; x <= x1; x++) {
+                        q[2 * x] = fa < q[2 * x] ? fa : q[2 * x];
+                        q[2 * x + 1] = fb > q[2 * x + 1] ? fb : q[2 * x + 1];
+                    }
+                }
+            }
+        }
+    }
+    return ERR_OK;
+}
+
+int
+vren_fast_setup(VCtx *c, Err *e)
+{
+    const VrenOpts *o = c->o;
+    c->fast = VREN_FAST_NONE;
+    c->fh = NULL;
+    if (o->n_cuts > 0 || c->n[0] < 2 || c->n[1] < 2 || c->n[2] < 2) {
+        return ERR_OK;
+    }
+    if (!c->cam.perspective) {
+        /* orthographic rays: origin affine in (px, py), one direction */
+        double ow[3], d[3], o1[3];
+        camera_ray(&c->cam, 0, 0, ow, d);
+        mat4_apply(c->ro, &c->to_ijk, ow);
+        mat4_apply_dir(c->rd, &c->to_ijk, d);
+        camera_ray(&c->cam, 1, 0, ow, d);
+        mat4_apply(o1, &c->to_ijk, ow);
+        for (int a = 0; a < 3; a++) {
+            c->rx[a] = o1[a] - c->ro[a];
+        }
+        camera_ray(&c->cam, 0, 1, ow, d);
+        mat4_apply(o1, &c->to_ijk, ow);
+        for (int a = 0; a < 3; a++) {
+            c->ry[a] = o1[a] - c->ro[a];
+        }
+    }
+    if (o->tf.mode == TF_MIP) {
+        c->fast = VREN_FAST_MIP;
+        return ERR_OK;
+    }
+    if (!c->br->grad) {
+        return ERR_OK;
+    }
+    int k = 0;
+    for (int i = 0; i < o->tf.n; i++) {
+        const TfTissue *t = &o->tf.t[i];
+        c->tv[i] = (float)t->value;
+        c->top[i] = (float)t->opacity;
+        if (o->tf.mode == TF_SURFACE && t->opacity > 0) {
+            c->qop[k] = (float)t->opacity;
+            memcpy(c->qrgb[k], t->rgb, sizeof c->qrgb[k]);
+            k++;
+        }
+    }
+    for (int i = 0; i <= VREN_SPEC_N + 1; i++) {
+        double x = (double)i / VREN_SPEC_N;
+        c->spec[i] = (float)(o->shade.specular * pow(x < 1 ? x : 1, o->shade.shininess));
+    }
+    if (!o->no_skip && !c->none) {
+        int rc = vf_fh_build(c, e);
+        if (rc) {
+            return rc;
+        }
+    }
+    c->fast = VREN_FAST_COMPOSITE;
+    return ERR_OK;
+}
+
+void
+vren_fast_free(VCtx *c)
+{
+    alloc_free(c->fh);
+    c->fh = NULL;
+}
