@@ -1,10 +1,12 @@
 /* t_vren.c - ray-cast volume rendering: mip, compositing, cuts, skipping, errors. */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "../src/alg/phantom.h"
 #include "../src/alg/tf.h"
 #include "../src/alg/vren.h"
+#include "../src/alg/vren_acc.h"
 #include "t.h"
 
 static const float T_WHITE[3] = { 200, 200, 200 };
@@ -527,11 +529,70 @@ cached_bricks_exact(void)
     vol_unref(v);
 }
 
+/* The step from an accuracy target: on Shepp-Logan at 256 x 256 (the
+ * estimate sees 1 ray in 2 x 2), the step chosen keeps the true error of the
+ * full picture (against its own full reference) near the target, a tighter
+ * target never gives a larger step, and the estimate's curve falls with the
+ * step.  Bad targets are refused. */
+static void
+step_for_error(void)
+{
+    Err e;
+    err_clear(&e);
+    Vol *v = NULL;
+    T_EQ(phantom_make(&v, PHANTOM_SHEPP_LOGAN, 48, 1.0, NULL, &e), ERR_OK);
+    VrenBricks *br = NULL;
+    T_EQ(vren_bricks_new(&br, v, &e), ERR_OK);
+    VrenOpts o;
+    vren_opts_default(&o);
+    tf_surface(&o.tf, 0.25, 1.5, 1.0, T_WHITE);
+    o.view.w = o.view.h = 256;
+    o.view.az = 30;
+    o.view.el = 20;
+    o.bricks = br;
+    Img *ref = NULL;
+    o.step = 1.0 / 16;
+    T_EQ(vren_render(&ref, NULL, v, &o, NULL, &e), ERR_OK);
+    double prev = INFINITY;
+    const double targets[] = { 4, 2, 1, 0.5 };
+    for (size_t i = 0; i < sizeof targets / sizeof targets[0]; i++) {
+        VrenAcc a;
+        T_EQ(vren_step_for_error(&a, v, &o, targets[i], NULL, &e), ERR_OK);
+        T_EQ(a.rays_k, 2);
+        T_CHECK(a.met);
+        T_CHECK(a.rmse <= targets[i]);
+        T_CHECK(a.step <= prev);
+        prev = a.step;
+        for (int k = 1; k < a.n; k++) {
+            T_CHECK(a.steps[k] < a.steps[k - 1]);
+        }
+        /* the coarser candidates all missed the target */
+        for (int k = 0; k + 1 < a.n; k++) {
+            T_CHECK(a.errs[k] > targets[i]);
+        }
+        Img *im = NULL;
+        o.step = a.step;
+        T_EQ(vren_render(&im, NULL, v, &o, NULL, &e), ERR_OK);
+        double truth = vren_rmse(im, ref, &o.tf);
+        printf("  vren: target %.2f: step %.4g, estimate %.3f, full picture %.3f\n", targets[i],
+               a.step, a.rmse, truth);
+        T_CHECK(truth <= 1.5 * targets[i]);
+        img_free(im);
+    }
+    VrenAcc a;
+    T_EQ(vren_step_for_error(&a, v, &o, 0, NULL, &e), ERR_RANGE);
+    T_EQ(vren_step_for_error(&a, v, &o, NAN, NULL, &e), ERR_RANGE);
+    img_free(ref);
+    vren_bricks_free(br);
+    vol_unref(v);
+}
+
 void t_vren(void);
 void
 t_vren(void)
 {
     T_RUN(tf_levoy);
+    T_RUN(step_for_error);
     T_RUN(mip_sphere_analytic);
     T_RUN(slab_closed_form);
     T_RUN(shaded_const_no_nan);

@@ -27,6 +27,18 @@ waitfor() {
     return 1
 }
 check() { if waitfor "$1"; then ok; else bad "screen lacks '$1'"; screen | head -40; fi; }
+# waitlog FILE PATTERN: polls a file up to 10 s for a line matching PATTERN
+waitlog() {
+    i=0
+    while [ $i -lt 100 ]; do
+        if grep -q -- "$2" "$1" 2>/dev/null; then return 0; fi
+        sleep 0.1
+        i=$((i + 1))
+    done
+    return 1
+}
+# lineof FILE PATTERN: number of the first line matching PATTERN (empty when none)
+lineof() { grep -n -- "$2" "$1" | head -1 | cut -d: -f1; }
 keys() { tmux send-keys -t "$S" "$@"; sleep 0.3; }
 
 cd "$T" || exit 1
@@ -110,7 +122,7 @@ grep -q "anamica slice samples/ch2.nii.gz --axis coronal --index 110 .* -o view.
     && ok || bad "journal lacks the save command"
 # a second session: points, a distance, an oblique section, a curved section
 tmux kill-session -t "$S" 2>/dev/null
-tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$A view samples/ch2.nii.gz --graphics none; sleep 30"
+tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "ANAMICA_UI_LOG=$T/ui2.log $A view samples/ch2.nii.gz --graphics none; sleep 30"
 check "axial 90/180"
 keys Enter
 check "point 1 placed"
@@ -143,12 +155,60 @@ check "curved section: place 2 or more points\|─ [0-9]* section_curve"
 keys F10 s r
 check "Volume rendering"
 keys Enter
-check "done: rendering surface skin"
+check "done: rendering surface skin az 0 el 0 ("
+# progressive refinement: the preview (1/16 of the rays) is shown first, then
+# the full frame of the same view (generation 1)
+pv=$(lineof "$T/ui2.log" "vren wid [0-9]* gen 1 preview 4 shown")
+fu=$(lineof "$T/ui2.log" "vren wid [0-9]* gen 1 full shown az 0 el 0 ")
+st=$(lineof "$T/ui2.log" "vren wid [0-9]* gen 1 start full")
+if [ -n "$pv" ] && [ -n "$st" ] && [ -n "$fu" ] && [ "$pv" -lt "$st" ] && [ "$st" -lt "$fu" ]; then
+    ok
+else
+    bad "no preview, then full render in the log: $(grep vren "$T/ui2.log")"
+fi
 keys c
 check "Cut-away block"
 keys Enter
 check "─ [0-9]* volume rendering surface skin"
+# the job list: the first view's preview and full jobs, both done; opening it
+# shrinks the rendering's window, which is rendered again at its new size
+keys F9
+check "─ jobs"
+if waitlog "$T/ui2.log" "vren wid [0-9]* resized"; then ok; else bad "no re-render on resize"; fi
+nsz=$(sed -n 's/.*resized [0-9]*x[0-9]* -> \([0-9]*x[0-9]*\).*/\1/p' "$T/ui2.log" | tail -1)
+if waitlog "$T/ui2.log" "full shown .* $nsz ("; then ok; else bad "no full render at $nsz"; fi
+keys F6
+check "done .* rendering surface skin az 0 el 0 (preview)"
+check "done .* rendering surface skin az 0 el 0  *│"
+keys F6
 sleep 1
+# orbiting quickly (four keys at once, while the first jobs still make the
+# bricks): every outdated view's job is cancelled, only the last view is
+# rendered in full, shown and journalled
+tmux kill-session -t "$S" 2>/dev/null
+tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "ANAMICA_UI_LOG=$T/ui3.log $A view samples/ch2.nii.gz --graphics none --journal $T/j3.txt; sleep 30"
+check "axial 90/180"
+keys F10 s r
+check "Volume rendering"
+tmux send-keys -t "$S" Enter Left Left Left Left
+check "done: rendering surface skin az -60 el 0 ("
+n=$(grep -c "vren wid [0-9]* gen [1-4] cancel job" "$T/ui3.log")
+[ "$n" = 4 ] && ok || bad "$n of 4 outdated render jobs cancelled: $(grep vren "$T/ui3.log")"
+n=$(grep -c "full shown" "$T/ui3.log")
+grep -q "gen 5 full shown az -60 el 0 " "$T/ui3.log" && [ "$n" = 1 ] && ok \
+    || bad "not the last view alone shown in full: $(grep vren "$T/ui3.log")"
+grep -q "gen [1-4] preview .* shown" "$T/ui3.log" && bad "an outdated preview was shown" || ok
+n=$(grep -c "anamica render" "$T/j3.txt")
+grep -q "anamica render samples/ch2.nii.gz --mode surface --preset skin --az -60 --el 0 " \
+    "$T/j3.txt" && [ "$n" = 1 ] && ok || bad "journal: not the final render alone: $(cat "$T/j3.txt")"
+screen | grep -q "volume rendering surface skin (preview)" && bad "still marked preview" || ok
+keys F9
+keys F6
+check "done .* rendering surface skin az -60 el 0 (preview)"
+check "done .* rendering surface skin az -60 el 0  *│"
+n=$(screen | grep -c "cancelled .* rendering surface skin az \(0\|-15\|-30\|-45\) el 0 (preview)")
+[ "$n" = 4 ] && ok || bad "job list: $n of 4 outdated previews cancelled"; [ "$n" = 4 ] || screen
+screen | grep -q "done .* az \(0\|-15\|-30\|-45\) el 0" && bad "an outdated view's job finished" || ok
 # surgery rehearsal: entry placed in front, target behind it, then deeper
 tmux kill-session -t "$S" 2>/dev/null
 tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$A view samples/ch2.nii.gz --graphics none; sleep 30"

@@ -9,6 +9,7 @@
 #include "../alg/rehearse.h"
 #include "../alg/tf.h"
 #include "../alg/vren.h"
+#include "../alg/vren_acc.h"
 #include "../alg/zoom.h"
 #include "../core/alloc.h"
 #include "../core/pix.h"
@@ -45,6 +46,9 @@ render_help(void)
            "  --zoom Z       1 = the volume's bounding sphere fits; --perspective\n"
            "  --size WxH     output pixels (default 512x512)\n"
            "  --step MM      sample distance (default the smallest voxel spacing)\n"
+           "  --max-error E  the largest step whose RMSE (8-bit levels) against a step-1/16\n"
+           "                 reference is at most E, measured for this scene on 1/16 of its\n"
+           "                 rays (0.3 is about the 8-bit floor; 1 hardly visible)\n"
            "  --preview K    one ray per KxK pixels\n"
            "  --cut B        cut away voxels X0:X1,Y0:Y1,Z0:Z1 (inclusive; repeatable); the\n"
            "                 walls are opaque and show the grey values inside\n"
@@ -396,7 +400,7 @@ CLI_COMMAND(render, "volume rendering: surface, transparent, mip, cut-aways, reh
     const char *az_s = NULL, *el_s = NULL, *roll_s = NULL, *zoom_s = NULL, *size_s = NULL;
     const char *step_s = NULL, *prev_s = NULL, *th_s = NULL, *rep_s = NULL, *out = NULL;
     const char *depth_out = NULL, *entry_s = NULL, *target_s = NULL, *rect_s = NULL;
-    const char *steps_s = NULL, *delay_s = NULL;
+    const char *steps_s = NULL, *delay_s = NULL, *maxerr_s = NULL;
     const char *cut_s[RENDER_CUTS_MAX];
     int n_cut = 0;
     bool json = false, persp = false, noshade = false, rehearse = false, play = false;
@@ -427,6 +431,8 @@ CLI_COMMAND(render, "volume rendering: surface, transparent, mip, cut-aways, reh
             size_s = v;
         } else if (cli_opt(argv, argc, &i, "--step", &v)) {
             step_s = v;
+        } else if (cli_opt(argv, argc, &i, "--max-error", &v)) {
+            maxerr_s = v;
         } else if (cli_opt(argv, argc, &i, "--preview", &v)) {
             prev_s = v;
         } else if (cli_opt(argv, argc, &i, "--threads", &v)) {
@@ -517,6 +523,16 @@ CLI_COMMAND(render, "volume rendering: surface, transparent, mip, cut-aways, reh
     }
     if (step_s && !(o.step > 0)) {
         return cli_usage("render", "--step '%s' must be > 0 (mm)", step_s);
+    }
+    double maxerr = 0;
+    if (maxerr_s) {
+        if (step_s) {
+            return cli_usage("render", "--step and --max-error both choose the step: give one");
+        }
+        if (!cli_parse_double(maxerr_s, &maxerr) || !(maxerr > 0) || !isfinite(maxerr)) {
+            return cli_usage("render", "--max-error '%s' is not a number > 0 (RMSE, 8-bit "
+                             "levels)", maxerr_s);
+        }
     }
     o.view.perspective = persp;
     o.shading = !noshade;
@@ -651,6 +667,22 @@ CLI_COMMAND(render, "volume rendering: surface, transparent, mip, cut-aways, reh
     }
     double bsec = render_now() - tb;
     o.bricks = br;
+    VrenAcc acc;
+    double asec = 0;
+    if (maxerr_s) {
+        double ta = render_now();
+        if (vren_step_for_error(&acc, vol, &o, maxerr, NULL, &e)) {
+            goto fail;
+        }
+        asec = render_now() - ta;
+        o.step = acc.step;
+        if (!json) {
+            printf("step %.4g mm: estimated error %.3f %s %.3g (rays 1 in %dx%d, "
+                   "reference step %.4g mm, %.2f s)\n", acc.step, acc.rmse,
+                   acc.met ? "<=" : "above the target", maxerr, acc.rays_k, acc.rays_k,
+                   acc.ref_step, asec);
+        }
+    }
     for (int r = 0; r < repeat; r++) {
         img_free(im);
         img_free(dp);
@@ -687,9 +719,19 @@ CLI_COMMAND(render, "volume rendering: surface, transparent, mip, cut-aways, reh
         const char *mn[] = { "surface", "transparent", "mip" };
         printf(", \"mode\": \"%s\", \"w\": %d, \"h\": %d, \"step_mm\": %.6g, "
                "\"window\": [%.6g, %.6g], \"cuts\": %d, \"seconds\": %.6f, \"repeat\": %d, "
-               "\"bricks_seconds\": %.6f}\n",
+               "\"bricks_seconds\": %.6f",
                mn[o.tf.mode], im->w, im->h, o.step > 0 ? o.step : 0.0, o.tf.lo, o.tf.hi,
                n_cut, sec, repeat, bsec);
+        if (maxerr_s) {
+            printf(", \"max_error\": %.6g, \"error_estimate\": %.6g, \"error_met\": %s, "
+                   "\"error_seconds\": %.6f, \"error_curve\": [", maxerr, acc.rmse,
+                   acc.met ? "true" : "false", asec);
+            for (int k = 0; k < acc.n; k++) {
+                printf("%s[%.6g, %.6g]", k ? ", " : "", acc.steps[k], acc.errs[k]);
+            }
+            printf("]");
+        }
+        printf("}\n");
     }
     img_free(im);
     img_free(dp);

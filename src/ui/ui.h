@@ -12,6 +12,7 @@
 #define ANAMICA_UI_H
 
 #include <stdbool.h>
+#include <stdint.h>
 
 #include "../core/img.h"
 #include "../core/pix.h"
@@ -48,7 +49,14 @@ typedef struct UiWin {
     /* UIW_RENDER: a volume rendering, made again by a job when the view changes */
     char mode[16], preset[16];
     int wid;                 /* serial number: jobs find their window by it */
-    bool rendering;          /* a render job for this window is running */
+    bool rendering;          /* a render job for this window is queued or running */
+    /* progressive refinement: a view change cancels ren_job and starts a coarse
+     * preview; the preview's arrival starts the full frame of the same view */
+    uint64_t ren_job;        /* job_id of the window's live render job, 0 when none */
+    unsigned ren_gen;        /* view generation, +1 per change: older results are dropped */
+    bool ren_preview;        /* img is the preview of the current view, refinement pending */
+    int ren_pw, ren_ph;      /* pixel size the current view is rendered at (0: not yet) */
+    double ren_full_s;       /* seconds the last full-resolution frame took (0: none yet) */
     double cuts[8][6];       /* cut-away blocks: voxel index ranges lo, hi */
     int n_cuts;
     void *plan;              /* owned RehearsePlan when the window is a rehearsal */
@@ -83,6 +91,8 @@ typedef struct Ui {
                                    first rendering job (lent read-only to later ones) */
     int next_wid;
     int zoomed;              /* wid of the window given the whole screen, 0 = tiled */
+    const Vol *range_vol;    /* the volume range_lo/hi were computed for (NULL: none) */
+    double range_lo, range_hi; /* vol_range of it, once: a full pass is too slow per frame */
 } Ui;
 
 typedef struct UiOpts {
@@ -107,5 +117,7 @@ void ui_win_close(Ui *ui, int idx);
 void ui_layout(Ui *ui, int rows, int cols);
 /* The pixel raster for a window's content area, made at its real size. */
 Pix *ui_win_raster(Ui *ui, UiWin *w, int *cells_w, int *cells_h);
+/* The pixel size ui_win_raster gives w; false when the window has no content area. */
+bool ui_win_px(const Ui *ui, const UiWin *w, int *pw, int *ph);
 
 #endif

@@ -29,6 +29,9 @@ void ui_jobs_collect(Ui *ui);
 /* The image the focused window shows (a copy the caller frees), or NULL. */
 Img *ui_focus_img(Ui *ui, UiWin **win);
 void ui_journal(Ui *ui, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* Starts the rendering of window w again for its current view and size: cancels its
+ * live job, bumps its generation, submits a preview (the full frame follows it). */
+void ui_vren_start(Ui *ui, UiWin *w);
 
 /* ui_menu.c: the menu bar (modal); returns the chosen item entry or -1. */
 int ui_menu_bar(Ui *ui, int start_entry);
@@ -52,5 +55,7 @@ void ui_cross_move(Ui *ui, UiWin *w, int dx, int dy, int dslice);
 int ui_open(Ui *ui, const char *path);
 void ui_dirty_all(Ui *ui);
 void ui_relayout_now(Ui *ui);
+/* A line to the ANAMICA_UI_LOG file (keys, render jobs), when it is set. */
+void ui_log(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
 #endif

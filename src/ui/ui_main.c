@@ -3,6 +3,8 @@
 #include <locale.h>
 #include <math.h>
 #include <poll.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <termios.h>
@@ -37,6 +39,28 @@ static const char *const ui_help_lines[] = {
     "  r             redraw;  ? F1  this help;  q  quit",
 };
 
+void
+ui_log(const char *fmt, ...)
+{
+    /* ANAMICA_UI_LOG=FILE: keys and render jobs, for debugging terminals and tests */
+    static FILE *log;
+    static bool tried;
+    if (!tried) {
+        tried = true;
+        const char *p = getenv("ANAMICA_UI_LOG");
+        log = p ? fopen(p, "a") : NULL;
+    }
+    if (!log) {
+        return;
+    }
+    va_list ap;
+    va_start(ap, fmt);
+    vfprintf(log, fmt, ap);
+    va_end(ap);
+    fputc('\n', log);
+    fflush(log);
+}
+
 static void
 ui_status(Ui *ui, const char *fmt, const char *arg)
 {
@@ -62,6 +86,7 @@ ui_open(Ui *ui, const char *path)
     ui->bricks = NULL;
     vol_unref(ui->vol);
     ui->vol = v;
+    ui->range_vol = NULL;
     snprintf(ui->path, sizeof ui->path, "%s", path);
     for (int i = 0; i < 3; i++) {
         ui->cross[i] = (long)v->dim[i] / 2;
@@ -218,7 +243,8 @@ ui_draw_frame(Ui *ui)
             int va = oslice_voxel_axis(ui->vol, (OsliceAxis)w->axis);
             snprintf(t, sizeof t, " %s %ld/%zu ", w->title, ui->cross[va], ui->vol->dim[va] - 1);
         } else {
-            snprintf(t, sizeof t, " %s ", w->title);
+            snprintf(t, sizeof t, " %s%s ", w->title,
+                     w->kind == UIW_RENDER && w->ren_preview ? " (preview)" : "");
         }
         mvaddnstr(w->y, w->x + 2, t, w->w - 4);
         attroff(A_BOLD);
@@ -425,20 +451,9 @@ ui_key(Ui *ui, int ch)
         return;
     }
     KeyCode k = ui_key_from_curses(ch);
-    /* ANAMICA_UI_LOG=FILE records every key, for debugging terminals */
-    static FILE *klog;
-    static bool klog_tried;
-    if (!klog_tried) {
-        klog_tried = true;
-        const char *p = getenv("ANAMICA_UI_LOG");
-        klog = p ? fopen(p, "a") : NULL;
-    }
-    if (klog) {
-        char kn[KEY_NAME_MAX] = "?";
-        key_to_name(k, kn, sizeof kn);
-        fprintf(klog, "key %d -> %s\n", ch, kn);
-        fflush(klog);
-    }
+    char kname[KEY_NAME_MAX] = "?";
+    key_to_name(k, kname, sizeof kname);
+    ui_log("key %d -> %s", ch, kname);
     if (k != KEYC_NONE && ui_dispatch(ui, k)) {
         return;
     }
@@ -655,6 +670,19 @@ ui_run(const UiOpts *o)
             clear();
             ui_dirty_all(ui);
             ui->relayout = false;
+            /* a rendering whose window changed size is made again at the new size */
+            for (int i = 0; i < ui->n_wins; i++) {
+                UiWin *w = ui->wins[i];
+                int pw, ph;
+                /* also a preview whose refinement could not start (hidden window) */
+                if (w->kind == UIW_RENDER && !w->stowed && w->ren_pw > 0
+                    && ui_win_px(ui, w, &pw, &ph)
+                    && (pw != w->ren_pw || ph != w->ren_ph || (w->ren_preview && !w->ren_job))) {
+                    ui_log("vren wid %d resized %dx%d -> %dx%d", w->wid, w->ren_pw, w->ren_ph,
+                           pw, ph);
+                    ui_vren_start(ui, w);
+                }
+            }
         }
         ui_draw_frame(ui);
         int counts[JOB_STATE_COUNT];
@@ -688,6 +716,7 @@ ui_run(const UiOpts *o)
     }
     endwin();
     sched_free(ui->sched);
+    ui->sched = NULL; /* closing the windows below has no jobs left to cancel */
     vren_bricks_free(ui->bricks);
     while (ui->n_wins) {
         ui_win_close(ui, ui->n_wins - 1);

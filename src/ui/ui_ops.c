@@ -355,7 +355,9 @@ ui_img_job_submit(Ui *ui, int op, const UiArgs *args)
 typedef struct UiIsoResult UiIsoResult;
 typedef struct UiVrenResult UiVrenResult;
 static void ui_iso_collect(Ui *ui, Job *j, UiIsoResult *r);
-static void ui_vren_collect(Ui *ui, UiVrenResult *r);
+static void ui_vren_collect(Ui *ui, Job *job, UiVrenResult *r);
+static void ui_vren_ended(Ui *ui, Job *j);
+static UiWin *ui_vren_win_of_job(Ui *ui, uint64_t id);
 static void ui_vren_result_free(void *p);
 static void ui_iso_result_free(void *p);
 #define UI_ISO_PREFIX "isosurface"
@@ -368,13 +370,15 @@ ui_jobs_collect(Ui *ui)
     Job *j;
     while ((j = sched_completed_pop(ui->sched)) != NULL) {
         JobState st = job_state(j);
-        if (st == JOB_DONE && strncmp(job_name(j), "rendering", 9) == 0) {
+        bool vren = strncmp(job_name(j), "rendering", 9) == 0;
+        if (st == JOB_DONE && vren) {
             UiVrenResult *vr = job_take_result(j);
             if (vr) {
-                ui_vren_collect(ui, vr);
+                ui_vren_collect(ui, j, vr);
                 ui_vren_result_free(vr);
-                ui_say(ui, "done: %s (%.2f s)", job_name(j), job_elapsed(j));
             }
+        } else if (st == JOB_CANCELLED && vren && !ui_vren_win_of_job(ui, job_id(j))) {
+            /* cancelled for a newer view of its window: nothing to say */
         } else if (st == JOB_DONE && strncmp(job_name(j), UI_ISO_PREFIX, strlen(UI_ISO_PREFIX)) == 0) {
             UiIsoResult *ir = job_take_result(j);
             if (ir) {
@@ -402,6 +406,9 @@ ui_jobs_collect(Ui *ui)
             ui_say(ui, "%s failed: %s", job_name(j), job_err(j)->msg);
         } else if (st == JOB_CANCELLED) {
             ui_say(ui, "cancelled: %s", job_name(j));
+        }
+        if (vren && st != JOB_DONE) {
+            ui_vren_ended(ui, j);
         }
         job_unref(j);
     }
@@ -835,17 +842,22 @@ ui_iso_collect(Ui *ui, Job *j, UiIsoResult *r)
 /* ---- volume rendering ---- */
 
 #define UI_VREN_PREFIX "rendering"
+/* Seconds a preview's rays should take at most once a full frame's time is known. */
+#define UI_VREN_PREVIEW_S 0.05
 
 typedef struct UiVrenJob {
     Vol *vol;            /* a reference of its own */
     VrenOpts o;
     VrenCut cuts[8];     /* o.cuts points here */
     int wid;             /* the window the image goes to */
+    unsigned gen;        /* the window's view generation it renders */
 } UiVrenJob;
 
 struct UiVrenResult {
     Img *img;
     int wid;
+    unsigned gen;
+    int preview;         /* VrenOpts.preview it was made with: > 1 is a preview */
     VrenBricks *bricks;  /* made by this job for its volume, handed to the UI */
     Vol *vol;            /* borrowed, only compared: the volume they belong to */
 };
@@ -880,6 +892,8 @@ ui_vren_job_run(void **out, void *ctx, Progress *pg, Err *e)
         return err_set(e, ERR_NOMEM, "out of memory");
     }
     r->wid = j->wid;
+    r->gen = j->gen;
+    r->preview = j->o.preview;
     r->vol = j->vol;
     int rc = ERR_OK;
     if (!j->o.bricks) {
@@ -898,9 +912,41 @@ ui_vren_job_run(void **out, void *ctx, Progress *pg, Err *e)
     return ERR_OK;
 }
 
-/* Starts (again) the rendering of window w at its current pixel size. */
+/* The value range of the loaded volume, computed once per volume. */
 static void
-ui_vren_start(Ui *ui, UiWin *w)
+ui_vol_range(Ui *ui, double *lo, double *hi)
+{
+    if (ui->range_vol != ui->vol) {
+        vol_range(ui->vol, &ui->range_lo, &ui->range_hi);
+        ui->range_vol = ui->vol;
+    }
+    *lo = ui->range_lo;
+    *hi = ui->range_hi;
+}
+
+/* Preview level k (one ray per k x k block) from the window's last full frame
+ * time t: 4 (a sixteenth of the rays) while t is unknown; none (1: the full
+ * frame at once) when t < UI_VREN_PREVIEW_S, as the full frame is then as quick
+ * as a preview should be; else k = ceil(sqrt(t / UI_VREN_PREVIEW_S)), 4..16, so
+ * that the preview's rays take about UI_VREN_PREVIEW_S. */
+static int
+ui_vren_preview_level(const UiWin *w)
+{
+    if (w->ren_full_s <= 0) {
+        return 4;
+    }
+    if (w->ren_full_s < UI_VREN_PREVIEW_S) {
+        return 1;
+    }
+    double q = ceil(sqrt(w->ren_full_s / UI_VREN_PREVIEW_S));
+    return q > 16 ? 16 : (q > 4 ? (int)q : 4);
+}
+
+/* Submits one rendering of window w's current view at its current pixel size:
+ * preview > 1 is a coarse preview (a ray per preview x preview block), 1 the full
+ * frame.  The job becomes w's live job. */
+static void
+ui_vren_submit(Ui *ui, UiWin *w, int preview)
 {
     Err e;
     int cw, ch;
@@ -921,8 +967,13 @@ ui_vren_start(Ui *ui, UiWin *w)
     j->o.view.w = r->w;
     j->o.view.h = r->h;
     pix_free(r);
+    w->ren_pw = j->o.view.w;
+    w->ren_ph = j->o.view.h;
+    /* the step stays: at preview 4 the per-ray costs dominate, and twice the step
+     * saved nothing measurable (ch2 640x640: 13 ms either way, 67 ms full) */
+    j->o.preview = preview;
     double lo, hi;
-    vol_range(ui->vol, &lo, &hi);
+    ui_vol_range(ui, &lo, &hi);
     bool ct = lo < -500; /* Hounsfield units: air is about -1000 */
     if (tf_preset(&j->o.tf, w->preset, ct, lo, hi, &e)) {
         ui_say(ui, "%s", e.msg);
@@ -933,6 +984,7 @@ ui_vren_start(Ui *ui, UiWin *w)
                  : strcmp(w->mode, "transparent") == 0 ? TF_TRANSPARENT : TF_SURFACE;
     j->vol = vol_ref(ui->vol);
     j->wid = w->wid;
+    j->gen = w->ren_gen;
     j->o.bricks = ui->bricks; /* borrowed; the UI frees them only when no job runs */
     for (int i = 0; i < w->n_cuts && i < 8; i++) {
         vren_cut_voxels(&j->cuts[i], ui->vol, w->cuts[i], w->cuts[i] + 3);
@@ -946,17 +998,17 @@ ui_vren_start(Ui *ui, UiWin *w)
             j->o.n_cuts++;
         }
     }
-    char name[96];
+    char name[112];
+    const char *pv = preview > 1 ? " (preview)" : "";
     if (w->plan) {
-        snprintf(name, sizeof name, UI_VREN_PREFIX " rehearsal step %d of %d (%.1f mm)", w->step,
-                 w->n_steps, rehearse_depth(w->plan, w->step));
+        snprintf(name, sizeof name, UI_VREN_PREFIX " rehearsal step %d of %d (%.1f mm)%s",
+                 w->step, w->n_steps, rehearse_depth(w->plan, w->step), pv);
     } else {
-        snprintf(name, sizeof name, UI_VREN_PREFIX " %s %s az %.0f el %.0f", w->mode, w->preset,
-                 w->az, w->el);
+        snprintf(name, sizeof name, UI_VREN_PREFIX " %s %s az %.0f el %.0f%s", w->mode,
+                 w->preset, w->az, w->el, pv);
     }
     Job *job = job_new(name, ui_vren_job_run, j, ui_vren_job_free, ui_vren_result_free, &e);
     if (!job) {
-        ui_vren_job_free(j);
         ui_say(ui, "%s", e.msg);
         return;
     }
@@ -964,40 +1016,113 @@ ui_vren_start(Ui *ui, UiWin *w)
         ui_say(ui, "%s", e.msg);
     } else {
         w->rendering = true;
-        ui_say(ui, "rendering %s (%s) ...", w->mode, w->preset);
-        ui_journal(ui, "anamica render %s --mode %s --preset %s --az %g --el %g --size %dx%d -o "
-                   "render%d.png", ui->path, w->mode, w->preset, w->az, w->el, j->o.view.w,
-                   j->o.view.h, w->wid);
+        w->ren_job = job_id(job);
+        ui_log("vren wid %d gen %u start %s %dx%d job %llu", w->wid, w->ren_gen,
+               preview > 1 ? "preview" : "full", w->ren_pw, w->ren_ph,
+               (unsigned long long)w->ren_job);
     }
     job_unref(job);
 }
 
+void
+ui_vren_start(Ui *ui, UiWin *w)
+{
+    if (w->ren_job) {
+        /* the old view's job, queued or running, is of no use any more */
+        if (sched_cancel_id(ui->sched, w->ren_job)) {
+            ui_log("vren wid %d gen %u cancel job %llu", w->wid, w->ren_gen,
+                   (unsigned long long)w->ren_job);
+        }
+        w->ren_job = 0;
+    }
+    w->rendering = false;
+    w->ren_gen++;
+    int k = ui_vren_preview_level(w);
+    ui_vren_submit(ui, w, k);
+    if (w->rendering && k > 1) {
+        ui_say(ui, "rendering %s (%s): preview 1/%d of the rays ...", w->mode, w->preset, k * k);
+    } else if (w->rendering) {
+        ui_say(ui, "rendering %s (%s) ...", w->mode, w->preset);
+    }
+}
+
+/* The window whose live render job is job id, or NULL. */
+static UiWin *
+ui_vren_win_of_job(Ui *ui, uint64_t id)
+{
+    for (int i = 0; i < ui->n_wins; i++) {
+        if (ui->wins[i]->kind == UIW_RENDER && ui->wins[i]->ren_job == id) {
+            return ui->wins[i];
+        }
+    }
+    return NULL;
+}
+
+/* A render job that ended otherwise than DONE: its window, if it was that
+ * window's live job, has no render in flight any more. */
 static void
-ui_vren_collect(Ui *ui, UiVrenResult *r)
+ui_vren_ended(Ui *ui, Job *j)
+{
+    UiWin *w = ui_vren_win_of_job(ui, job_id(j));
+    ui_log("vren job %llu %s%s", (unsigned long long)job_id(j), job_state_name(job_state(j)),
+           w ? "" : " (outdated view)");
+    if (w) {
+        w->ren_job = 0;
+        w->rendering = false;
+        w->ren_preview = false;
+    }
+}
+
+/* A finished rendering: shown when it is of its window's current view (a
+ * preview then starts the full frame), dropped when the view has changed. */
+static void
+ui_vren_collect(Ui *ui, Job *job, UiVrenResult *r)
 {
     if (r->bricks && !ui->bricks && r->vol == ui->vol) {
         ui->bricks = r->bricks;
         r->bricks = NULL;
     }
+    UiWin *w = NULL;
     for (int i = 0; i < ui->n_wins; i++) {
-        UiWin *w = ui->wins[i];
-        if (w->wid == r->wid && w->kind == UIW_RENDER) {
-            img_free(w->img);
-            w->img = r->img;
-            r->img = NULL;
-            w->rendering = false;
-            if (w->img->nc == 3) {
-                w->lo = 0;
-                w->hi = 255;
-            } else {
-                Err e;
-                if (pctl_img(w->img, 1, 99.9, &w->lo, &w->hi, &e) || !(w->hi > w->lo)) {
-                    w->hi = w->lo + 1;
-                }
-            }
-            w->dirty = true;
+        if (ui->wins[i]->wid == r->wid && ui->wins[i]->kind == UIW_RENDER) {
+            w = ui->wins[i];
         }
     }
+    if (!w || r->gen != w->ren_gen || job_id(job) != w->ren_job) {
+        ui_log("vren wid %d gen %u %s dropped: outdated (window at gen %u)", r->wid, r->gen,
+               r->preview > 1 ? "preview" : "full", w ? w->ren_gen : 0);
+        return;
+    }
+    img_free(w->img);
+    w->img = r->img;
+    r->img = NULL;
+    w->rendering = false;
+    w->ren_job = 0;
+    w->ren_preview = r->preview > 1;
+    if (w->img->nc == 3) {
+        w->lo = 0;
+        w->hi = 255;
+    } else {
+        Err e;
+        if (pctl_img(w->img, 1, 99.9, &w->lo, &w->hi, &e) || !(w->hi > w->lo)) {
+            w->hi = w->lo + 1;
+        }
+    }
+    w->dirty = true;
+    if (w->ren_preview) {
+        ui_log("vren wid %d gen %u preview %d shown (%.3f s)", w->wid, r->gen, r->preview,
+               job_elapsed(job));
+        ui_say(ui, "%s: %.2f s; refining ...", job_name(job), job_elapsed(job));
+        ui_vren_submit(ui, w, 1);
+        return;
+    }
+    w->ren_full_s = job_elapsed(job);
+    ui_log("vren wid %d gen %u full shown az %.0f el %.0f %dx%d (%.3f s)", w->wid, r->gen,
+           w->az, w->el, w->img->w, w->img->h, job_elapsed(job));
+    ui_say(ui, "done: %s (%.2f s)", job_name(job), job_elapsed(job));
+    ui_journal(ui, "anamica render %s --mode %s --preset %s --az %g --el %g --size %dx%d -o "
+               "render%d.png", ui->path, w->mode, w->preset, w->az, w->el, w->img->w,
+               w->img->h, w->wid);
 }
 
 static void

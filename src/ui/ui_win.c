@@ -7,6 +7,7 @@
 
 #include "../core/alloc.h"
 #include "../core/mesh.h"
+#include "../job/sched.h"
 #include "ui.h"
 
 UiWin *
@@ -37,6 +38,9 @@ ui_win_close(Ui *ui, int idx)
 {
     if (idx < 0 || idx >= ui->n_wins) {
         return;
+    }
+    if (ui->wins[idx]->ren_job && ui->sched) {
+        sched_cancel_id(ui->sched, ui->wins[idx]->ren_job); /* nobody wants its picture */
     }
     img_free(ui->wins[idx]->img);
     free(ui->wins[idx]->plot_x);
@@ -103,25 +107,34 @@ ui_layout(Ui *ui, int rows, int cols)
     }
 }
 
+bool
+ui_win_px(const Ui *ui, const UiWin *w, int *pw, int *ph)
+{
+    int cw = w->w - 2, ch = w->h - 2;
+    if (cw < 1 || ch < 1) {
+        return false;
+    }
+    if (ui->gfx == UI_GFX_SIXEL) {
+        *pw = cw * ui->caps.cell_w;
+        *ph = ch * ui->caps.cell_h;
+        *pw = *pw > ui->max_px_w ? ui->max_px_w : *pw;
+        *ph = *ph > ui->max_px_h ? ui->max_px_h : *ph;
+    } else {
+        *pw = cw;
+        *ph = 2 * ch;
+    }
+    return true;
+}
+
 Pix *
 ui_win_raster(Ui *ui, UiWin *w, int *cells_w, int *cells_h)
 {
     Err e;
-    int cw = w->w - 2, ch = w->h - 2;
-    if (cw < 1 || ch < 1) {
+    int pw, ph;
+    if (!ui_win_px(ui, w, &pw, &ph)) {
         return NULL;
     }
-    int pw, ph;
-    if (ui->gfx == UI_GFX_SIXEL) {
-        pw = cw * ui->caps.cell_w;
-        ph = ch * ui->caps.cell_h;
-        pw = pw > ui->max_px_w ? ui->max_px_w : pw;
-        ph = ph > ui->max_px_h ? ui->max_px_h : ph;
-    } else {
-        pw = cw;
-        ph = 2 * ch;
-    }
-    *cells_w = cw;
-    *cells_h = ch;
+    *cells_w = w->w - 2;
+    *cells_h = w->h - 2;
     return pix_new(pw, ph, 3, &e);
 }
