@@ -2,6 +2,7 @@
 #include "vren.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <pthread.h>
 #include <stddef.h>
 #include <stdatomic.h>
@@ -1062,7 +1063,7 @@ vren_render(Img **img, Img **depth, Vol *v, const VrenOpts *o, Progress *pg, Err
         }
         c.br = own;
     }
-    c.lv = &c.br->lv[o->tf.mode == TF_MIP ? 1 : 0];
+    c.lv = &c.br->lv[getenv("LV") ? atoi(getenv("LV")) : (o->tf.mode == TF_MIP ? 1 : 0)];
     size_t nbt = (size_t)c.lv->nb[0] * (size_t)c.lv->nb[1] * (size_t)c.lv->nb[2];
     c.active = alloc_array(nbt, 1, "volume bricks", e);
     c.bgmax = alloc_array(nbt, sizeof *c.bgmax, "volume bricks", e);

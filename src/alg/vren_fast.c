@@ -376,6 +376,13 @@ vf_fh_clip(const VCtx *c, double px, double py, double *t0, double *t1)
     const float *q = c->fh + 2 * ((size_t)cy * (size_t)c->fhw + (size_t)cx);
     *t0 = q[0] > *t0 ? q[0] : *t0;
     *t1 = q[1] < *t1 ? q[1] : *t1;
+    if (c->fp) {
+        int x = (int)px, y = (int)py;
+        x = x < 0 ? 0 : (x >= c->o->view.w ? c->o->view.w - 1 : x);
+        y = y < 0 ? 0 : (y >= c->o->view.h ? c->o->view.h - 1 : y);
+        float f = c->fp[(size_t)y * (size_t)c->o->view.w + (size_t)x];
+        *t0 = f > *t0 ? f : *t0;
+    }
 }
 
 /* The ray through (px, py) in world (direction d) and index space (oi, di):
@@ -596,7 +603,7 @@ vf_fh_build(VCtx *c, Err *e)
     const int *nb = c->lv->nb;
     const Mat4 *m = &c->v->ijk_to_ras;
     /* orthographic: screen x, y and depth as affine maps of the index */
-    double pa[3][4];
+    double (*pa)[4] = c->pa;
     if (!c->cam.perspective) {
         double q0[3] = { 0, 0, 0 }, w0[3], s0[3];
         mat4_apply(w0, m, q0);
@@ -727,12 +734,128 @@ vf_fh_build(VCtx *c, Err *e)
     return ERR_OK;
 }
 
+/* The front map (orthographic): per pixel, the ray parameter where the ray
+ * enters the union of the active bricks, from that union's front-facing
+ * boundary faces (an active brick's face whose neighbour is inactive or
+ * outside the grid, facing the eye), each rasterised as a parallelogram with
+ * its linear depth.  Conservative: a pixel counts as covered when its square
+ * meets the face (the face grown by half the pixel's extent in the face's
+ * coordinates), and its depth is the plane's smallest over the square.  The
+ * faces lie on the brick planes the walk uses (multiples of bs, and -0.5,
+ * n - 0.5 at the grid's ends), so a ray meets no active brick's sample before
+ * the map's value.  Much tighter than the cell map where the bricks'
+ * bounding rectangles overlap (oblique views). */
+static int
+vf_fp_build(VCtx *c, Err *e)
+{
+    int w = c->o->view.w, h = c->o->view.h;
+    c->fp = alloc_array((size_t)w * (size_t)h, sizeof(float), "front map", e);
+    if (!c->fp) {
+        return ERR_NOMEM;
+    }
+    for (size_t i = 0; i < (size_t)w * (size_t)h; i++) {
+        c->fp[i] = INFINITY;
+    }
+    const VrenLevel *L = c->lv;
+    const int *nb = L->nb;
+    int last[3];
+    for (int a = 0; a < 3; a++) {
+        last[a] = (c->n[a] - 2) >> L->shift;
+    }
+    long long st[3] = { 1, nb[0], (long long)nb[0] * nb[1] };
+    double (*pa)[4] = c->pa;
+    for (int bz = 0; bz <= last[2]; bz++) {
+        for (int by = 0; by <= last[1]; by++) {
+            for (int bx = 0; bx <= last[0]; bx++) {
+                int bb[3] = { bx, by, bz };
+                long long bi = bx + st[1] * by + st[2] * bz;
+                if (!c->active[bi]) {
+                    continue;
+                }
+                double lo[3], hi[3];
+                for (int a = 0; a < 3; a++) {
+                    lo[a] = bb[a] == 0 ? -0.5 : (double)bb[a] * L->bs;
+                    hi[a] = bb[a] == last[a] ? c->n[a] - 0.5 : (double)(bb[a] + 1) * L->bs;
+                }
+                for (int a = 0; a < 3; a++) {
+                    /* the face the rays enter by: low side when they run +a */
+                    if (c->rd[a] == 0) {
+                        continue;
+                    }
+                    int side = c->rd[a] > 0 ? 0 : 1;
+                    int nbk = bb[a] + (side ? 1 : -1);
+                    if (nbk >= 0 && nbk <= last[a] && c->active[bi + (side ? st[a] : -st[a])]) {
+                        continue;
+                    }
+                    int u = (a + 1) % 3, v = (a + 2) % 3;
+                    double p0[3];
+                    p0[a] = side ? hi[a] : lo[a];
+                    p0[u] = lo[u];
+                    p0[v] = lo[v];
+                    /* screen (x, y, t) of the corner and along the face's edges */
+                    double s0[3], eu[3], ev[3];
+                    for (int j = 0; j < 3; j++) {
+                        s0[j] = pa[j][3] + pa[j][0] * p0[0] + pa[j][1] * p0[1] +
+                                pa[j][2] * p0[2];
+                        eu[j] = pa[j][u] * (hi[u] - lo[u]);
+                        ev[j] = pa[j][v] * (hi[v] - lo[v]);
+                    }
+                    double det = eu[0] * ev[1] - eu[1] * ev[0];
+                    if (!(fabs(det) > 1e-9)) {
+                        continue;   /* edge-on: the rays enter by another face */
+                    }
+                    /* (x, y) -> face coordinates (fu, fv) */
+                    double iu0 = ev[1] / det, iu1 = -ev[0] / det;
+                    double iv0 = -eu[1] / det, iv1 = eu[0] / det;
+                    double gu = 0.5 * (fabs(iu0) + fabs(iu1)), gv = 0.5 * (fabs(iv0) + fabs(iv1));
+                    /* depth along x and y on the face's plane */
+                    double zx = eu[2] * iu0 + ev[2] * iv0, zy = eu[2] * iu1 + ev[2] * iv1;
+                    double zpad = 0.5 * (fabs(zx) + fabs(zy));
+                    double xs[4] = { s0[0], s0[0] + eu[0], s0[0] + ev[0], s0[0] + eu[0] + ev[0] };
+                    double ys[4] = { s0[1], s0[1] + eu[1], s0[1] + ev[1], s0[1] + eu[1] + ev[1] };
+                    double xa = xs[0], xb = xs[0], ya = ys[0], yb = ys[0];
+                    for (int k = 1; k < 4; k++) {
+                        xa = xs[k] < xa ? xs[k] : xa;
+                        xb = xs[k] > xb ? xs[k] : xb;
+                        ya = ys[k] < ya ? ys[k] : ya;
+                        yb = ys[k] > yb ? ys[k] : yb;
+                    }
+                    int x0 = (int)floor(xa - 1), x1 = (int)floor(xb + 1);
+                    int y0 = (int)floor(ya - 1), y1 = (int)floor(yb + 1);
+                    x0 = x0 < 0 ? 0 : x0;
+                    y0 = y0 < 0 ? 0 : y0;
+                    x1 = x1 >= w ? w - 1 : x1;
+                    y1 = y1 >= h ? h - 1 : y1;
+                    for (int y = y0; y <= y1; y++) {
+                        double dy = y + 0.5 - s0[1];
+                        float *row = c->fp + (size_t)y * (size_t)w;
+                        for (int x = x0; x <= x1; x++) {
+                            double dx = x + 0.5 - s0[0];
+                            double fu = iu0 * dx + iu1 * dy, fv = iv0 * dx + iv1 * dy;
+                            if (fu < -gu || fu > 1 + gu || fv < -gv || fv > 1 + gv) {
+                                continue;
+                            }
+                            double t = s0[2] + zx * dx + zy * dy - zpad;
+                            t -= 1e-3 * (1 + fabs(t));
+                            float ft = (float)t;
+                            ft = (double)ft > t ? nextafterf(ft, -INFINITY) : ft;
+                            row[x] = ft < row[x] ? ft : row[x];
+                        }
+                    }
+                }
+            }
+        }
+    }
+    return ERR_OK;
+}
+
 int
 vren_fast_setup(VCtx *c, Err *e)
 {
     const VrenOpts *o = c->o;
     c->fast = VREN_FAST_NONE;
     c->fh = NULL;
+    c->fp = NULL;
     if (o->n_cuts > 0 || c->n[0] < 2 || c->n[1] < 2 || c->n[2] < 2) {
         return ERR_OK;
     }
@@ -777,6 +900,9 @@ vren_fast_setup(VCtx *c, Err *e)
     }
     if (!o->no_skip && !c->none) {
         int rc = vf_fh_build(c, e);
+        if (!rc && !c->cam.perspective) {
+            rc = vf_fp_build(c, e);
+        }
         if (rc) {
             return rc;
         }
@@ -789,5 +915,7 @@ void
 vren_fast_free(VCtx *c)
 {
     alloc_free(c->fh);
+    alloc_free(c->fp);
     c->fh = NULL;
+    c->fp = NULL;
 }

@@ -75,6 +75,9 @@ typedef struct VCtx {
                             * of every ray through the cell that can meet an active
                             * brick */
     int fhw, fhh;          /* its cells per row, rows */
+    float *fp;             /* NULL or the front map: per pixel, a lower bound of where
+                            * the ray meets the first active brick (orthographic) */
+    double pa[3][4];       /* orthographic: screen x, y and depth, affine in the index */
     float qop[TF_TISSUES_MAX], qrgb[TF_TISSUES_MAX][3];  /* surface: the tissues of qa */
     float tv[TF_TISSUES_MAX], top[TF_TISSUES_MAX];       /* transparent: all tissues */
     float spec[VREN_SPEC_N + 2];

@@ -1,14 +1,21 @@
 /* bench_vren.c - ray casting timings for `make bench` (run_vren.sh).
- *   bench_vren FILE NAME PRESET THREADS REPS [W]
- *       prints "vren-PRESET NAME THREADS WALL_MS CPU_MS BRICKS_MS": the median
- *       wall and process CPU time of REPS warm W x W renders (default 512),
- *       az 0 el 0, step 1 voxel, after one cold render; the bricks (made once
- *       per volume) apart.  CPU_MS shows what a shared machine hides: with
- *       one thread it is the time the render needs on a free core.
+ *   bench_vren FILE NAME PRESET THREADS REPS [W [OUT.png]]
+ *       THREADS one count or a comma list (1,2); for each, prints
+ *       "vren-PRESET NAME THREADS WALL_MS CPU_MS BRICKS_MS RMSE PSNR": the
+ *       median wall and process CPU time of REPS warm W x W renders (default
+ *       512), az 0 el 0, step 1 voxel, after one cold render; the bricks
+ *       (made once per volume) apart.  CPU_MS shows what a shared machine
+ *       hides: with one thread it is the time the render needs on a free
+ *       core.  RMSE (8-bit values 0..255, all pixels and channels) and PSNR
+ *       dB of the last frame against a reference of the same scene at step
+ *       1/VREN_REF_DIV voxel (default 16), rendered once, untimed, on all
+ *       cores.  OUT.png: the last frame as the CLI would write it.
  *   bench_vren acc FILE PRESET W
  *       the speed/accuracy table: steps 2, 1, 0.5, 0.25 voxel and previews
- *       2, 4 against a reference at step 1/16 voxel, RMSE over RGB 0..255
- *       and PSNR, median wall and CPU ms of 3 runs, 2 threads.
+ *       2, 4 against a reference at step 1/16 voxel, RMSE and PSNR as above,
+ *       median wall and CPU ms of 3 runs, 2 threads.
+ * 8-bit values as the CLI's PNG: RGB 0..255 rounded; mip scan values through
+ * the window tf.lo..tf.hi, clamped (missed rays: tf.lo).
  * Presets as the CLI: CT (HU) when the smallest value is below -500. */
 #include <math.h>
 #include <stdio.h>
@@ -18,7 +25,9 @@
 
 #include "alg/tf.h"
 #include "alg/vren.h"
+#include "core/pix.h"
 #include "io/vio.h"
+#include "out/out_png.h"
 
 static double
 now_ms(clockid_t id)
@@ -88,17 +97,87 @@ timed(Img **out, Vol *v, const VrenOpts *o, int reps, double *wall, double *cpu,
     return 0;
 }
 
+/* One value as the CLI's PNG writer makes it (pix.c): (v - lo) * 255 / (hi - lo),
+ * clamped, rounded; NaN (a missed mip ray) as lo. */
 static double
-rmse(const Img *a, const Img *b)
+to8(float v, double lo, double scale)
 {
+    double t = isnan(v) ? 0.0 : (v - lo) * scale;
+    return t > 0.0 ? (t >= 255.0 ? 255.0 : (double)lrint(t)) : 0.0;
+}
+
+/* RMSE over all pixels and channels of the 8-bit images */
+static double
+rmse(const Img *a, const Img *b, const Tf *tf)
+{
+    double lo = 0, scale = 1;
+    if (tf->mode == TF_MIP) {
+        lo = tf->lo;
+        scale = 255.0 / (tf->hi - tf->lo);
+    }
     double s = 0;
     size_t n = (size_t)a->w * (size_t)a->h * (size_t)a->nc;
     for (size_t i = 0; i < n; i++) {
-        /* 8-bit values, as written to a PNG */
-        double d = floor(a->data[i] + 0.5) - floor(b->data[i] + 0.5);
+        double d = to8(a->data[i], lo, scale) - to8(b->data[i], lo, scale);
         s += d * d;
     }
     return sqrt(s / (double)n);
+}
+
+static double
+psnr(double r)
+{
+    return r > 0 ? 20 * log10(255 / r) : INFINITY;
+}
+
+/* The smallest voxel spacing (mm): steps are given in voxels. */
+static double
+min_spacing(const Vol *v)
+{
+    double s = v->spacing[0];
+    for (int k = 1; k < 3; k++) {
+        s = v->spacing[k] < s ? v->spacing[k] : s;
+    }
+    return s;
+}
+
+/* The last frame as `anamica render` writes it (mip: missed rays as tf.lo). */
+static int
+write_png(const char *path, Img *im, const Tf *tf, Err *e)
+{
+    if (tf->mode == TF_MIP) {
+        for (size_t i = 0; i < (size_t)im->w * (size_t)im->h * (size_t)im->nc; i++) {
+            im->data[i] = isnan(im->data[i]) ? (float)tf->lo : im->data[i];
+        }
+    }
+    Pix *p = tf->mode == TF_MIP ? pix_from_img(im, tf->lo, tf->hi, e)
+                                : pix_from_img(im, 0, 255, e);
+    if (!p) {
+        return 1;
+    }
+    int rc = out_png_write(path, p, "bench_vren", e);
+    pix_free(p);
+    return rc;
+}
+
+/* The reference step divisor: VREN_REF_DIV (default 16; 4 for a quick run). */
+static double
+ref_div(void)
+{
+    const char *s = getenv("VREN_REF_DIV");
+    double d = s ? atof(s) : 16;
+    return d >= 1 ? d : 16;
+}
+
+/* The reference frame: step min spacing / div, all cores, untimed. */
+static int
+reference(Img **ref, Vol *v, const VrenOpts *o, double div, Err *e)
+{
+    VrenOpts r = *o;
+    r.step = min_spacing(v) / div;
+    r.preview = 1;
+    r.threads = 0;
+    return vren_render(ref, NULL, v, &r, NULL, e);
 }
 
 static int
@@ -118,7 +197,8 @@ accuracy(const char *file, const char *preset, int w)
     o.threads = 2;
     Img *ref = NULL;
     double rw, rc;
-    o.step = 1.0 / 16;
+    double sp = min_spacing(v);
+    o.step = sp / 16;
     if (timed(&ref, v, &o, 1, &rw, &rc, &e)) {
         fprintf(stderr, "bench_vren: %s\n", e.msg);
         return 1;
@@ -129,7 +209,7 @@ accuracy(const char *file, const char *preset, int w)
     static const double steps[] = { 2, 1, 0.5, 0.25, 1, 1 };
     static const int prev[] = { 1, 1, 1, 1, 2, 4 };
     for (int k = 0; k < 6; k++) {
-        o.step = steps[k];
+        o.step = steps[k] * sp;
         o.preview = prev[k];
         Img *im = NULL;
         double tw, tc;
@@ -137,15 +217,14 @@ accuracy(const char *file, const char *preset, int w)
             fprintf(stderr, "bench_vren: %s\n", e.msg);
             return 1;
         }
-        double r = rmse(im, ref);
+        double r = rmse(im, ref, &o.tf);
         char label[48];
         if (prev[k] > 1) {
             snprintf(label, sizeof label, "%g voxel, preview %d", steps[k], prev[k]);
         } else {
             snprintf(label, sizeof label, "%g voxel", steps[k]);
         }
-        printf("| %s | %.1f | %.1f | %.3f | %.1f |\n", label, tw, tc, r,
-               r > 0 ? 20 * log10(255 / r) : INFINITY);
+        printf("| %s | %.1f | %.1f | %.3f | %.1f |\n", label, tw, tc, r, psnr(r));
         img_free(im);
     }
     img_free(ref);
@@ -154,44 +233,83 @@ accuracy(const char *file, const char *preset, int w)
     return 0;
 }
 
+static int
+fail(Err *e, VrenBricks *br, Vol *v, Img *ref)
+{
+    fprintf(stderr, "bench_vren: %s\n", e->msg);
+    img_free(ref);
+    vren_bricks_free(br);
+    vol_unref(v);
+    return 1;
+}
+
 int
 main(int argc, char **argv)
 {
     if (argc == 5 && !strcmp(argv[1], "acc")) {
         return accuracy(argv[2], argv[3], atoi(argv[4]));
     }
-    if (argc != 6 && argc != 7) {
-        fprintf(stderr, "usage: bench_vren FILE NAME PRESET THREADS REPS [W]\n"
-                "       bench_vren acc FILE PRESET W\n");
+    if (argc < 6 || argc > 8) {
+        fprintf(stderr, "usage: bench_vren FILE NAME PRESET THREADS[,THREADS...] REPS"
+                " [W [OUT.png]]\n       bench_vren acc FILE PRESET W\n");
         return 2;
     }
-    int th = atoi(argv[4]), reps = atoi(argv[5]), w = argc == 7 ? atoi(argv[6]) : 512;
+    int reps = atoi(argv[5]), w = argc >= 7 ? atoi(argv[6]) : 512;
+    const char *png = argc == 8 ? argv[7] : NULL;
     reps = reps < 1 ? 1 : reps;
+    int ths[16], nth = 0;
+    for (const char *t = argv[4]; *t;) {
+        char *end;
+        long th = strtol(t, &end, 10);
+        if (end == t || th < 0 || th > 1024 || (*end && *end != ',') || nth == 16) {
+            fprintf(stderr, "bench_vren: THREADS '%s': want up to 16 counts like 1 or 1,2\n",
+                    argv[4]);
+            return 2;
+        }
+        ths[nth++] = (int)th;
+        t = *end ? end + 1 : end;
+    }
+    if (nth == 0) {
+        fprintf(stderr, "bench_vren: THREADS is empty: want counts like 1 or 1,2\n");
+        return 2;
+    }
     Err e;
     err_clear(&e);
     Vol *v = NULL;
     VrenOpts o;
     VrenBricks *br = NULL;
+    Img *ref = NULL;
     if (setup(&v, &o, argv[1], argv[3], w, &e)) {
-        fprintf(stderr, "bench_vren: %s\n", e.msg);
-        vol_unref(v);
-        return 1;
+        return fail(&e, br, v, ref);
     }
     double b0 = now_ms(CLOCK_MONOTONIC);
     if (vren_bricks_new(&br, v, &e)) {
-        fprintf(stderr, "bench_vren: %s\n", e.msg);
-        vol_unref(v);
-        return 1;
+        return fail(&e, br, v, ref);
     }
     double bms = now_ms(CLOCK_MONOTONIC) - b0;
     o.bricks = br;
-    o.threads = th;
-    double tw, tc;
-    if (timed(NULL, v, &o, 1, &tw, &tc, &e) || timed(NULL, v, &o, reps, &tw, &tc, &e)) {
-        fprintf(stderr, "bench_vren: %s\n", e.msg);
-        return 1;
+    /* once per (volume, preset), before and apart from the timed frames */
+    if (reference(&ref, v, &o, ref_div(), &e)) {
+        return fail(&e, br, v, ref);
     }
-    printf("vren-%s %s %d %.2f %.2f %.2f\n", argv[3], argv[2], th, tw, tc, bms);
+    for (int k = 0; k < nth; k++) {
+        o.threads = ths[k];
+        double tw, tc;
+        Img *im = NULL;
+        if (timed(NULL, v, &o, 1, &tw, &tc, &e) || timed(&im, v, &o, reps, &tw, &tc, &e)) {
+            return fail(&e, br, v, ref);
+        }
+        double r = rmse(im, ref, &o.tf);
+        printf("vren-%s %s %d %.2f %.2f %.2f %.3f %.2f\n", argv[3], argv[2], o.threads, tw, tc,
+               bms, r, psnr(r));
+        fflush(stdout);
+        if (png && k == nth - 1 && write_png(png, im, &o.tf, &e)) {
+            img_free(im);
+            return fail(&e, br, v, ref);
+        }
+        img_free(im);
+    }
+    img_free(ref);
     vren_bricks_free(br);
     vol_unref(v);
     return 0;

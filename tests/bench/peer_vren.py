@@ -2,16 +2,26 @@
 (CPU ray casting) in an offscreen render window of the same size (run under
 xvfb-run -a), the same view as bench_vren (az 0 el 0: the eye anterior, up
 superior, orthographic, the volume's bounding sphere filling the window),
-sample distance 1 mm, and transfer functions like anamica's presets:
+sample distance 1 voxel (the smallest spacing), and transfer functions like
+anamica's presets:
   skin     surface: opacity stepping up at the isovalue (0.16 max) over 2
-           units, Phong shading on (VTK has no Levoy isovalue-contour mode);
+           units (0.01 max when that is less: float phantoms of range 0..1),
+           Phong shading on (VTK has no Levoy isovalue-contour mode);
   brain    transparent: anamica's region-boundary tissue opacities, times a
            gradient-opacity ramp up to anamica's grad_ref, shading on;
   vessels  maximum intensity projection.
-Usage: peer_vren.py FILE NAME PRESET THREADS [REPS] [OUT.png]
-Prints "vren-PRESET NAME THREADS MEDIAN_MS vtk" or "vren-PRESET NAME THREADS
-- skipped: why"."""
+Usage: peer_vren.py FILE NAME PRESET THREADS[,THREADS...] [REPS] [OUT.png]
+Prints, for each thread count, "vren-PRESET NAME THREADS MEDIAN_MS vtk RMSE
+PSNR" or "vren-PRESET NAME THREADS - skipped: why".  RMSE (over all pixels and
+RGB channels, 8 bit 0..255) and PSNR dB: the last frame of each count (read
+back with vtkWindowToImageFilter, at the unjittered camera) against VTK's own
+reference of the same scene, sample distance min spacing / VREN_REF_DIV
+(default 16), image sample distance 1, rendered once after all timed frames.
+The frame against VTK's reference, not anamica's: the transfer functions
+differ, so a cross comparison would measure them, not the sampling.
+OUT.png: the last thread count's frame."""
 import math
+import os
 import sys
 import time
 
@@ -24,17 +34,21 @@ def tissues(preset, m):
 
 
 def main(a):
-    path, name, preset, th = a[0], a[1], a[2], int(a[3])
+    path, name, preset = a[0], a[1], a[2]
+    ths = [int(t) for t in a[3].split(",")]
     reps = int(a[4]) if len(a) > 4 else 7
     out = a[5] if len(a) > 5 else None
-    tag = "vren-%s %s %d" % (preset, name, th)
+    div = float(os.environ.get("VREN_REF_DIV", "16") or 16)
+    div = div if div >= 1 else 16.0
+    tags = ["vren-%s %s %d" % (preset, name, th) for th in ths]
     try:
         import numpy as np
         import nibabel as nib
         import vtk
         from vtk.util import numpy_support
     except ImportError as e:
-        print("%s - skipped: %s" % (tag, e))
+        for tag in tags:
+            print("%s - skipped: %s" % (tag, e))
         return
     img = nib.load(path)
     arr = np.asarray(img.dataobj)
@@ -53,8 +67,9 @@ def main(a):
     im.GetPointData().SetScalars(flat)
     mp = vtk.vtkFixedPointVolumeRayCastMapper()
     mp.SetInputData(im)
-    mp.SetNumberOfThreads(th)
     mp.AutoAdjustSampleDistancesOff()
+    mp.LockSampleDistanceToInputSpacingOff()
+    mp.SetImageSampleDistance(1.0)
     mp.SetSampleDistance(min(sp))
     mp.SetInteractiveSampleDistance(min(sp))
     prop = vtk.vtkVolumeProperty()
@@ -83,7 +98,7 @@ def main(a):
         prop.ShadeOn()
     else:
         v = 0.16 * m
-        op.AddPoint(v - 2, 0.0)
+        op.AddPoint(v - min(2.0, 0.01 * m), 0.0)
         op.AddPoint(v, 1.0)
         op.AddPoint(m, 1.0)
         col.AddRGBPoint(0, 225 / 255.0, 180 / 255.0, 150 / 255.0)
@@ -117,25 +132,52 @@ def main(a):
     cam.SetViewUp(0, 0, 1)
     cam.SetParallelScale(r)
     cam.SetClippingRange(r, 8 * r)
-    win.Render()
-    ts = []
-    for k in range(reps):
-        # a tiny change of view so that every render casts all rays again
-        cam.Azimuth(1e-4 if k % 2 else -1e-4)
-        t0 = time.perf_counter()
-        win.Render()
-        ts.append((time.perf_counter() - t0) * 1e3)
-    ts.sort()
-    print("%s %.2f vtk" % (tag, ts[len(ts) // 2]))
-    if out:
+
+    def frame():
+        """The window's RGB frame as 8-bit values (renders it again)."""
         w2i = vtk.vtkWindowToImageFilter()
         w2i.SetInput(win)
+        w2i.SetInputBufferTypeToRGB()
+        w2i.ReadFrontBufferOff()
         w2i.Update()
+        d = w2i.GetOutput()
+        f = numpy_support.vtk_to_numpy(d.GetPointData().GetScalars()).astype(np.float64)
+        return f, d
+
+    rows = []
+    for th in ths:
+        mp.SetNumberOfThreads(th)
+        win.Render()
+        ts = []
+        off = 0
+        for k in range(reps):
+            # a tiny change of view so that every render casts all rays again
+            da = 1e-4 if k % 2 else -1e-4
+            cam.Azimuth(da)
+            off += da
+            t0 = time.perf_counter()
+            win.Render()
+            ts.append((time.perf_counter() - t0) * 1e3)
+        ts.sort()
+        # the frame compared: the last one's scene at the unjittered camera
+        cam.Azimuth(-off)
+        f, d = frame()
+        rows.append(("vren-%s %s %d" % (preset, name, th), ts[len(ts) // 2], f))
+    if out:
         pw = vtk.vtkPNGWriter()
         pw.SetFileName(out)
-        pw.SetInputConnection(w2i.GetOutputPort())
+        pw.SetInputData(d)
         pw.Write()
-
+    # the reference, once, after all timed frames
+    mp.SetNumberOfThreads(os.cpu_count() or 1)
+    mp.SetSampleDistance(min(sp) / div)
+    mp.SetInteractiveSampleDistance(min(sp) / div)
+    ref, _ = frame()
+    for tag, ms, f in rows:
+        err = math.sqrt(float(np.mean((f - ref) ** 2)))
+        p = 20 * math.log10(255 / err) if err > 0 else float("inf")
+        print("%s %.2f vtk %.3f %.2f" % (tag, ms, err, p))
+        sys.stdout.flush()
 
 if __name__ == "__main__":
     main(sys.argv[1:])

@@ -2,10 +2,19 @@
 # Volume rendering against VTK's vtkFixedPointVolumeRayCastMapper (CPU ray
 # casting, offscreen under xvfb-run) on the same volume, view (az 0 el 0,
 # orthographic, 512x512) and step (1 voxel): surface (skin preset), transparent
-# (brain) and mip (vessels) on ch2 and the stent CT, 1 and 2 threads.
+# (brain) and mip (vessels) on ch2 and the stent CT, surface and mip on the
+# 256^3 Shepp-Logan phantom (made once into $B/bench-shepp256.nii), 1 and 2
+# threads.
 # Prints the tests/bench.sh columns (medians of warm runs, the bricks made
 # once per volume apart), then cpu=MS: anamica's process CPU time per frame
-# (on a shared machine the wall time includes waiting for a core).
+# (on a shared machine the wall time includes waiting for a core), then the
+# image error of each renderer's step-1 frame against its own reference of
+# the same scene at step 1/VREN_REF_DIV voxel (default 16; 4 for a quick run):
+# rmse= over all pixels and channels of the 8-bit image (0..255) and psnr= dB,
+# anamica's, then vtk_rmse=/psnr= VTK's.  Each against its own reference: the
+# transfer functions differ, so an anamica-VTK difference would measure them.
+# VREN_PNG=DIR: also writes each scene's last frames, DIR/anamica-NAME-PRESET.png
+# and DIR/vtk-NAME-PRESET.png.
 B=${1:-build}
 PY=/usr/bin/python3
 REPS=${VREN_REPS:-7}
@@ -17,34 +26,62 @@ if ! command -v xvfb-run > /dev/null 2>&1 || [ ! -x "$PY" ]; then
     peer_ok=0
     echo "  (vtk peer skipped: xvfb-run or $PY missing)"
 fi
-for spec in "ch2@512x512 $S/ch2.nii.gz" "stent@512x512 $S/stent.nii.gz"; do
+shepp="$B/bench-shepp256.nii"
+if [ ! -f "$shepp" ]; then
+    "$B/anamica" phantom shepp-logan --size 256 -o "$shepp" > /dev/null \
+        || echo "  (vren bench: cannot make $shepp)"
+fi
+[ -n "$VREN_PNG" ] && mkdir -p "$VREN_PNG"
+for spec in "ch2@512x512 $S/ch2.nii.gz skin brain vessels" \
+            "stent@512x512 $S/stent.nii.gz skin brain vessels" \
+            "shepp256@512x512 $shepp skin vessels"; do
     set -- $spec
     name=$1; file=$2
+    shift 2
     [ -f "$file" ] || { echo "  (vren bench: $file missing, skipped)"; continue; }
-    for preset in skin brain vessels; do
-        for th in 1 2; do
-            "$B/bench_vren" "$file" "$name" "$preset" "$th" "$REPS" >> "$out" || true
-            if [ $peer_ok = 1 ]; then
-                xvfb-run -a "$PY" tests/bench/peer_vren.py "$file" "$name" "$preset" "$th" \
-                    "$REPS" 2>/dev/null | sed 's/^/peer /' >> "$out" || true
-            fi
-        done
+    for preset in "$@"; do
+        # the thread counts in one run, so each reference is rendered once
+        apng=""; vpng=""
+        if [ -n "$VREN_PNG" ]; then
+            apng="$VREN_PNG/anamica-${name%@*}-$preset.png"
+            vpng="$VREN_PNG/vtk-${name%@*}-$preset.png"
+        fi
+        "$B/bench_vren" "$file" "$name" "$preset" 1,2 "$REPS" 512 $apng >> "$out" || true
+        if [ $peer_ok = 1 ]; then
+            xvfb-run -a "$PY" tests/bench/peer_vren.py "$file" "$name" "$preset" 1,2 \
+                "$REPS" $vpng 2>/dev/null | sed 's/^/peer /' >> "$out" || true
+        fi
     done
 done
 awk '
-    $1 != "peer" { key = $1 " " $2 " " $3; ms[key] = $4; cpu[key] = $5; order[++n] = key }
-    $1 == "peer" && $5 != "-" { peer[$2 " " $3 " " $4] = $5 }
+    $1 != "peer" {
+        key = $1 " " $2 " " $3; ms[key] = $4; cpu[key] = $5; order[++n] = key
+        err[key] = "rmse=" $7 "/psnr=" $8
+    }
+    $1 == "peer" && $5 != "-" {
+        k = $2 " " $3 " " $4; peer[k] = $5; perr[k] = "vtk_rmse=" $7 "/psnr=" $8
+        porder[++np] = k
+    }
     $1 == "peer" && $5 == "-" { $1 = ""; skipped[++ns] = $0 }
     END {
         for (i = 1; i <= n; i++) {
-            split(order[i], f, " ")
-            if (order[i] in peer) {
-                printf "%-16s %-28s %7s %12.1f %22s %7.2f cpu=%.1f\n", f[1], f[2], f[3],
-                       ms[order[i]], "vtk=" peer[order[i]], ms[order[i]] / peer[order[i]],
-                       cpu[order[i]]
+            k = order[i]
+            split(k, f, " ")
+            if (k in peer) {
+                printf "%-16s %-28s %7s %12.1f %22s %7.2f cpu=%.1f %s %s\n", f[1], f[2], f[3],
+                       ms[k], "vtk=" peer[k], ms[k] / peer[k], cpu[k], err[k], perr[k]
             } else {
-                printf "%-16s %-28s %7s %12.1f %22s %7s cpu=%.1f\n", f[1], f[2], f[3],
-                       ms[order[i]], "peer-skipped", "-", cpu[order[i]]
+                printf "%-16s %-28s %7s %12.1f %22s %7s cpu=%.1f %s\n", f[1], f[2], f[3],
+                       ms[k], "peer-skipped", "-", cpu[k], err[k]
+            }
+        }
+        # a scene bench_vren failed on (its error is on stderr above): VTK alone
+        for (i = 1; i <= np; i++) {
+            k = porder[i]
+            if (!(k in ms)) {
+                split(k, f, " ")
+                printf "%-16s %-28s %7s %12s %22s %7s %s\n", f[1], f[2], f[3], "failed",
+                       "vtk=" peer[k], "-", perr[k]
             }
         }
         for (i = 1; i <= ns; i++) { print "  (" skipped[i] ")" }
