@@ -10,6 +10,8 @@ anamica's presets:
   brain    transparent: anamica's region-boundary tissue opacities, times a
            gradient-opacity ramp up to anamica's grad_ref, shading on;
   vessels  maximum intensity projection.
+VREN_PEER_STEPS (default 0.5,0.25,0.125): more sample distances (voxels),
+each printed with a " step=S" suffix, for the comparison at equal error.
 Usage: peer_vren.py FILE NAME PRESET THREADS[,THREADS...] [REPS] [OUT.png]
 Prints, for each thread count, "vren-PRESET NAME THREADS MEDIAN_MS vtk RMSE
 PSNR" or "vren-PRESET NAME THREADS - skipped: why".  RMSE (over all pixels and
@@ -145,7 +147,16 @@ def main(a):
         return f, d
 
     rows = []
-    for th in ths:
+    # VREN_PEER_STEPS: sample distances (voxels) timed besides 1, so that the
+    # bench can compare at equal error (VTK's fastest step whose error is at
+    # most anamica's)
+    steps = [1.0]
+    for s in os.environ.get("VREN_PEER_STEPS", "0.5,0.25,0.125").split(","):
+        if s.strip() and float(s) > 0 and float(s) != 1.0:
+            steps.append(float(s))
+    for st, th in [(st, th) for st in steps for th in ths]:
+        mp.SetSampleDistance(min(sp) * st)
+        mp.SetInteractiveSampleDistance(min(sp) * st)
         mp.SetNumberOfThreads(th)
         win.Render()
         ts = []
@@ -162,7 +173,7 @@ def main(a):
         # the frame compared: the last one's scene at the unjittered camera
         cam.Azimuth(-off)
         f, d = frame()
-        rows.append(("vren-%s %s %d" % (preset, name, th), ts[len(ts) // 2], f))
+        rows.append(("vren-%s %s %d" % (preset, name, th), ts[len(ts) // 2], f, st))
     if out:
         pw = vtk.vtkPNGWriter()
         pw.SetFileName(out)
@@ -173,10 +184,13 @@ def main(a):
     mp.SetSampleDistance(min(sp) / div)
     mp.SetInteractiveSampleDistance(min(sp) / div)
     ref, _ = frame()
-    for tag, ms, f in rows:
+    for tag, ms, f, st in rows:
         err = math.sqrt(float(np.mean((f - ref) ** 2)))
         p = 20 * math.log10(255 / err) if err > 0 else float("inf")
-        print("%s %.2f vtk %.3f %.2f" % (tag, ms, err, p))
+        if st == 1.0:
+            print("%s %.2f vtk %.3f %.2f" % (tag, ms, err, p))
+        else:
+            print("%s %.2f vtk %.3f %.2f step=%g" % (tag, ms, err, p, st))
         sys.stdout.flush()
 
 if __name__ == "__main__":

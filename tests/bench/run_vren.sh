@@ -13,6 +13,9 @@
 # rmse= over all pixels and channels of the 8-bit image (0..255) and psnr= dB,
 # anamica's, then vtk_rmse=/psnr= VTK's.  Each against its own reference: the
 # transfer functions differ, so an anamica-VTK difference would measure them.
+# A NAME@eqerr line follows each: the same anamica frame against VTK at its
+# fastest sample distance (1, or VREN_PEER_STEPS voxels: 0.5, 0.25, 0.125)
+# whose error is at most anamica's: the comparison "at equal or lower error".
 # VREN_PNG=DIR: also writes each scene's last frames, DIR/anamica-NAME-PRESET.png
 # and DIR/vtk-NAME-PRESET.png.
 B=${1:-build}
@@ -56,10 +59,16 @@ done
 awk '
     $1 != "peer" {
         key = $1 " " $2 " " $3; ms[key] = $4; cpu[key] = $5; order[++n] = key
-        err[key] = "rmse=" $7 "/psnr=" $8
+        err[key] = "rmse=" $7 "/psnr=" $8; armse[key] = $7
+    }
+    $1 == "peer" && $5 != "-" && NF >= 9 {
+        # another sample distance: for the comparison at equal error
+        k = $2 " " $3 " " $4; ns2[k]++
+        sms[k, ns2[k]] = $5; srm[k, ns2[k]] = $7; sst[k, ns2[k]] = substr($9, 6)
+        next
     }
     $1 == "peer" && $5 != "-" {
-        k = $2 " " $3 " " $4; peer[k] = $5; perr[k] = "vtk_rmse=" $7 "/psnr=" $8
+        k = $2 " " $3 " " $4; peer[k] = $5; perr[k] = "vtk_rmse=" $7 "/psnr=" $8; prm[k] = $7
         porder[++np] = k
     }
     $1 == "peer" && $5 == "-" { $1 = ""; skipped[++ns] = $0 }
@@ -70,6 +79,25 @@ awk '
             if (k in peer) {
                 printf "%-16s %-28s %7s %12.1f %22s %7.2f cpu=%.1f %s %s\n", f[1], f[2], f[3],
                        ms[k], "vtk=" peer[k], ms[k] / peer[k], cpu[k], err[k], perr[k]
+                # at equal error: the fastest VTK sample distance whose error is at
+                # most that of anamica (step 1 included)
+                bm = ""; bs = ""; br = ""
+                if (prm[k] + 0 <= armse[k] + 0) { bm = peer[k]; bs = 1; br = prm[k] }
+                for (j = 1; j <= ns2[k]; j++) {
+                    if (srm[k, j] + 0 <= armse[k] + 0 && (bm == "" || sms[k, j] + 0 < bm + 0)) {
+                        bm = sms[k, j]; bs = sst[k, j]; br = srm[k, j]
+                    }
+                }
+                if (bm != "") {
+                    printf "%-16s %-28s %7s %12.1f %22s %7.2f vtk_rmse=%s at step %s (anamica %s)\n",
+                           f[1] "@eqerr", f[2], f[3], ms[k], "vtk=" bm, ms[k] / bm, br, bs,
+                           armse[k]
+                } else if (ns2[k] > 0) {
+                    lo = prm[k]
+                    for (j = 1; j <= ns2[k]; j++) { lo = srm[k, j] + 0 < lo + 0 ? srm[k, j] : lo }
+                    printf "%-16s %-28s %7s %12.1f %22s %7s vtk_rmse never <= %s (best %s)\n",
+                           f[1] "@eqerr", f[2], f[3], ms[k], "vtk=-", "-", armse[k], lo
+                }
             } else {
                 printf "%-16s %-28s %7s %12.1f %22s %7s cpu=%.1f %s\n", f[1], f[2], f[3],
                        ms[k], "peer-skipped", "-", cpu[k], err[k]
