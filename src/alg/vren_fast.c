@@ -122,13 +122,13 @@ vf_record(const VCtx *c, size_t at, const float f[3])
 #define VF_AHEAD 4
 
 static inline void
-vf_prefetch(const VCtx *c, const double oi[3], const double di[3], double t)
+vf_prefetch(const VCtx *c, const float q[3])
 {
     size_t at = 0, st[3] = { 1, c->sy, c->sz };
     for (int a = 0; a < 3; a++) {
-        double q = oi[a] + t * di[a], hi = c->n[a] - 2;
-        q = q < 0 ? 0 : (q > hi ? hi : q);
-        at += (size_t)q * st[a];
+        float x = q[a], hi = (float)(c->n[a] - 2);
+        x = x < 0 ? 0 : (x > hi ? hi : x);
+        at += (size_t)x * st[a];
     }
     const float *r = c->br->grad + 4 * at;
     __builtin_prefetch(r);
@@ -185,42 +185,22 @@ vf_brick_exit(const VCtx *c, const int b[3], const double oi[3], const double id
     return t;
 }
 
-/* Whether a sample of value f with |gradient| <= gb can show (vren_may). */
-static inline bool
-vf_may(const VCtx *c, float f, float gb)
-{
-    if (c->tf->mode == TF_SURFACE) {
-        for (int i = 0; i < c->nq; i++) {
-            if (fabsf((float)c->qa[i] - f) <= (float)c->qb[i] * gb) {
-                return true;
-            }
-        }
-        return false;
-    }
-    if (!(gb > 0)) {
-        return false;
-    }
-    for (int i = 0; i < c->nq; i++) {
-        if (f >= (float)c->qa[i] && f <= (float)c->qb[i]) {
-            return true;
-        }
-    }
-    return false;
-}
-
-/* tf_classify in float: opacity, and the colour in rgb. */
+/* tf_classify in float for a sample of value f, gradient magnitude g and
+ * ig = 1 / g (inf for g = 0): opacity, and the colour in *rgb.  mode is a
+ * constant where it is called (one loop per mode). */
 static inline float
-vf_classify(const VCtx *c, float f, float g, const float **rgb)
+vf_classify(const VCtx *c, int mode, float f, float g, float ig, const float **rgb)
 {
-    const Tf *tf = c->tf;
-    if (tf->mode == TF_SURFACE) {
+    if (mode == TF_SURFACE) {
         float keep = 1, best = 0;
         for (int i = 0; i < c->nq; i++) {
-            float d = fabsf((float)c->qa[i] - f), rg = (float)c->qb[i] * g, a;
-            if (rg > 0) {
-                a = d <= rg ? c->qop[i] * (1 - d / rg) : 0;
-            } else {
-                a = d == 0 ? c->qop[i] : 0;
+            float d = fabsf(c->fqa[i] - f), a = 0;
+            if (g > 0) {
+                /* Levoy: a (1 - d / (r g)) for d <= r g */
+                float u = d * c->fqw[i] * ig;
+                a = u <= 1 ? c->qop[i] * (1 - u) : 0;
+            } else if (d == 0) {
+                a = c->qop[i];
             }
             if (a > best) {
                 best = a;
@@ -230,7 +210,7 @@ vf_classify(const VCtx *c, float f, float g, const float **rgb)
         }
         return 1 - keep;
     }
-    int n = tf->n;
+    int n = c->tf->n;
     if (f < c->tv[0] || f > c->tv[n - 1]) {
         return 0;
     }
@@ -242,11 +222,11 @@ vf_classify(const VCtx *c, float f, float g, const float **rgb)
     float span = c->tv[j] - c->tv[i];
     float u = span > 0 ? (f - c->tv[i]) / span : 0;
     float op = c->top[i] + u * (c->top[j] - c->top[i]);
-    *rgb = u < 0.5f ? tf->t[i].rgb : tf->t[j].rgb;
-    float gw = g / (float)tf->grad_ref;
+    *rgb = u < 0.5f ? c->tf->t[i].rgb : c->tf->t[j].rgb;
+    float gw = g * c->igref;
     op *= gw < 1 ? gw : 1;
-    if (tf->grad_max > 0) {
-        float hw = 2 - 2 * g / (float)tf->grad_max;
+    if (c->igmax > 0) {
+        float hw = 2 - 2 * g * c->igmax;
         op *= hw < 0 ? 0 : (hw > 1 ? 1 : hw);
     }
     return op;
@@ -254,13 +234,13 @@ vf_classify(const VCtx *c, float f, float g, const float **rgb)
 
 /* Phong (shade_terms) with the gradient g (|g| = gl) and view vector v. */
 static inline void
-vf_shade(const VCtx *c, v4f s, float gl, const float v[3], const float l[3],
+vf_shade(const VCtx *c, v4f s, float gl, float ig, const float v[3], const float l[3],
          const float rgb[3], float out[3])
 {
     const Shade *sh = &c->o->shade;
     float n[3];
     if (gl > 0 && isfinite(gl)) {
-        float k = -1 / gl;
+        float k = -ig;
         n[0] = s[1] * k;
         n[1] = s[2] * k;
         n[2] = s[3] * k;
@@ -368,7 +348,7 @@ static inline void
 vf_fh_clip(const VCtx *c, double px, double py, double *t0, double *t1)
 {
     if (!c->fh) {
-        return;
+        goto pix;
     }
     int cx = (int)(px / VREN_FH_CELL), cy = (int)(py / VREN_FH_CELL);
     cx = cx < 0 ? 0 : (cx >= c->fhw ? c->fhw - 1 : cx);
@@ -376,6 +356,7 @@ vf_fh_clip(const VCtx *c, double px, double py, double *t0, double *t1)
     const float *q = c->fh + 2 * ((size_t)cy * (size_t)c->fhw + (size_t)cx);
     *t0 = q[0] > *t0 ? q[0] : *t0;
     *t1 = q[1] < *t1 ? q[1] : *t1;
+pix:
     if (c->fp) {
         int x = (int)px, y = (int)py;
         x = x < 0 ? 0 : (x >= c->o->view.w ? c->o->view.w - 1 : x);
@@ -404,8 +385,8 @@ vf_ray(const VCtx *c, double px, double py, double d[3], double oi[3], double di
     mat4_apply_dir(di, &c->to_ijk, d);
 }
 
-void
-vren_ray_composite(const VCtx *c, double px, double py, float *pix, float *dep)
+static inline void
+vf_composite(const VCtx *c, int mode, double px, double py, float *pix, float *dep)
 {
     const VrenOpts *o = c->o;
     double d[3], oi[3], di[3];
@@ -427,44 +408,39 @@ vren_ray_composite(const VCtx *c, double px, double py, float *pix, float *dep)
         bool shading = o->shading;
         VfWalk wk;
         {
-            double t = kk * step;
-            double p[3] = { oi[0] + t * di[0], oi[1] + t * di[1], oi[2] + t * di[2] };
+            double p[3] = { oi[0] + kk * step * di[0], oi[1] + kk * step * di[1],
+                            oi[2] + kk * step * di[2] };
             vf_walk_init(c, &wk, p, oi, di, idi);
         }
         while (kk <= kend) {
             double te = vf_walk_exit(&wk);
-            double tn = te < INFINITY ? vf_ceil(te * istep) : kend + 1;
-            tn = tn < kend + 1 ? tn : kend + 1;
-            long long bi = wk.bi;
+            bool on = o->no_skip || c->active[wk.bi];
             bool inner = vf_inner(c, wk.b);
             bool more = vf_walk_next(c, &wk);
-            if (tn <= kk || (!o->no_skip && !c->active[bi])) {
+            double tn = te < INFINITY ? vf_ceil(te * istep) : kend + 1;
+            tn = tn < kend + 1 ? tn : kend + 1;
+            if (tn <= kk || !on) {
                 kk = tn > kk ? tn : kk;
                 if (!more) {
                     break;
                 }
                 continue;
             }
-            float gb = c->bgmax[bi];
-            int ns = (int)(tn - kk);
             size_t at;
             float fr[3];
-            double t = kk * step;
-            float p0[3] = { (float)(oi[0] + t * di[0]), (float)(oi[1] + t * di[1]),
-                            (float)(oi[2] + t * di[2]) };            float dp[3] = { (float)(di[0] * step), (float)(di[1] * step),
-                            (float)(di[2] * step) };
-            for (int j = 0; j < ns; j++) {
-                float q[3] = { p0[0] + (float)j * dp[0], p0[1] + (float)j * dp[1],
-                               p0[2] + (float)j * dp[2] };
+            for (double j = kk; j < tn; j += 1) {
+                /* each position from the ray's origin: the same whatever the
+                 * segments (skipping changes no sample) */
+                double t = j * step;
+                float q[3] = { (float)(oi[0] + t * di[0]), (float)(oi[1] + t * di[1]),
+                               (float)(oi[2] + t * di[2]) };
                 at = vf_cell_f(c, q, fr, inner);
                 v4f s = vf_record(c, at, fr);
                 float f = s[0];
-                if (!vf_may(c, f, gb)) {
-                    continue;
-                }
                 float gl = sqrtf(s[1] * s[1] + s[2] * s[2] + s[3] * s[3]);
+                float ig = 1 / gl;
                 const float *rgb = NULL;
-                float a = vf_classify(c, f, gl, &rgb);
+                float a = vf_classify(c, mode, f, gl, ig, &rgb);
                 if (!(a > 0)) {
                     continue;
                 }
@@ -473,7 +449,7 @@ vren_ray_composite(const VCtx *c, double px, double py, float *pix, float *dep)
                 }
                 float col[3];
                 if (shading) {
-                    vf_shade(c, s, gl, v, l, rgb, col);
+                    vf_shade(c, s, gl, ig, v, l, rgb, col);
                 } else {
                     memcpy(col, rgb, sizeof col);
                 }
@@ -483,7 +459,7 @@ vren_ray_composite(const VCtx *c, double px, double py, float *pix, float *dep)
                 acc[2] += w * col[2];
                 A += w;
                 if (A >= 0.5f && isnan(tdepth)) {
-                    tdepth = (kk + j) * step;
+                    tdepth = t;
                 }
                 if (A >= ert) {
                     goto done;
@@ -502,6 +478,16 @@ done:
     }
     if (dep) {
         *dep = isnan(tdepth) ? NAN : (float)(tdepth * dfwd);
+    }
+}
+
+void
+vren_ray_composite(const VCtx *c, double px, double py, float *pix, float *dep)
+{
+    if (c->tf->mode == TF_SURFACE) {
+        vf_composite(c, TF_SURFACE, px, py, pix, dep);
+    } else {
+        vf_composite(c, TF_TRANSPARENT, px, py, pix, dep);
     }
 }
 
@@ -602,24 +588,7 @@ vf_fh_build(VCtx *c, Err *e)
     }
     const int *nb = c->lv->nb;
     const Mat4 *m = &c->v->ijk_to_ras;
-    /* orthographic: screen x, y and depth as affine maps of the index */
     double (*pa)[4] = c->pa;
-    if (!c->cam.perspective) {
-        double q0[3] = { 0, 0, 0 }, w0[3], s0[3];
-        mat4_apply(w0, m, q0);
-        camera_project(&c->cam, w0, s0);
-        for (int a = 0; a < 3; a++) {
-            double q[3] = { a == 0, a == 1, a == 2 }, w1[3], s1[3];
-            mat4_apply(w1, m, q);
-            camera_project(&c->cam, w1, s1);
-            for (int j = 0; j < 3; j++) {
-                pa[j][a] = s1[j] - s0[j];
-            }
-        }
-        for (int j = 0; j < 3; j++) {
-            pa[j][3] = s0[j];
-        }
-    }
     for (int bz = 0; bz < nb[2]; bz++) {
         for (int by = 0; by < nb[1]; by++) {
             for (int bx = 0; bx < nb[0]; bx++) {
@@ -876,6 +845,25 @@ vren_fast_setup(VCtx *c, Err *e)
             c->ry[a] = o1[a] - c->ro[a];
         }
     }
+    /* orthographic: screen x, y and depth as affine maps of the index */
+    double (*pa)[4] = c->pa;
+    const Mat4 *m = &c->v->ijk_to_ras;
+    if (!c->cam.perspective) {
+        double q0[3] = { 0, 0, 0 }, w0[3], s0[3];
+        mat4_apply(w0, m, q0);
+        camera_project(&c->cam, w0, s0);
+        for (int a = 0; a < 3; a++) {
+            double q[3] = { a == 0, a == 1, a == 2 }, w1[3], s1[3];
+            mat4_apply(w1, m, q);
+            camera_project(&c->cam, w1, s1);
+            for (int j = 0; j < 3; j++) {
+                pa[j][a] = s1[j] - s0[j];
+            }
+        }
+        for (int j = 0; j < 3; j++) {
+            pa[j][3] = s0[j];
+        }
+    }
     if (o->tf.mode == TF_MIP) {
         c->fast = VREN_FAST_MIP;
         return ERR_OK;
@@ -889,17 +877,23 @@ vren_fast_setup(VCtx *c, Err *e)
         c->tv[i] = (float)t->value;
         c->top[i] = (float)t->opacity;
         if (o->tf.mode == TF_SURFACE && t->opacity > 0) {
+            c->fqa[k] = (float)t->value;
+            c->fqw[k] = (float)(1 / t->width);
             c->qop[k] = (float)t->opacity;
             memcpy(c->qrgb[k], t->rgb, sizeof c->qrgb[k]);
             k++;
         }
     }
+    c->igref = o->tf.grad_ref > 0 ? (float)(1 / o->tf.grad_ref) : 0;
+    c->igmax = o->tf.grad_max > 0 ? (float)(1 / o->tf.grad_max) : 0;
     for (int i = 0; i <= VREN_SPEC_N + 1; i++) {
         double x = (double)i / VREN_SPEC_N;
         c->spec[i] = (float)(o->shade.specular * pow(x < 1 ? x : 1, o->shade.shininess));
     }
     if (!o->no_skip && !c->none) {
-        int rc = vf_fh_build(c, e);
+        /* orthographic: the front map is tighter, and the cell map's exit
+         * bound saves less than it costs */
+        int rc = c->cam.perspective ? vf_fh_build(c, e) : ERR_OK;
         if (!rc && !c->cam.perspective) {
             rc = vf_fp_build(c, e);
         }

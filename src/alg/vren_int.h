@@ -79,6 +79,8 @@ typedef struct VCtx {
                             * the ray meets the first active brick (orthographic) */
     double pa[3][4];       /* orthographic: screen x, y and depth, affine in the index */
     float qop[TF_TISSUES_MAX], qrgb[TF_TISSUES_MAX][3];  /* surface: the tissues of qa */
+    float fqa[TF_TISSUES_MAX], fqw[TF_TISSUES_MAX];      /* their values, 1 / widths */
+    float igref, igmax;    /* transparent: 1 / grad_ref, 1 / grad_max (0: none) */
     float tv[TF_TISSUES_MAX], top[TF_TISSUES_MAX];       /* transparent: all tissues */
     float spec[VREN_SPEC_N + 2];
     double ro[3], rx[3], ry[3], rd[3];  /* orthographic: index-space ray origin at
