@@ -491,6 +491,56 @@ vren_ray_composite(const VCtx *c, double px, double py, float *pix, float *dep)
     }
 }
 
+/* One run of samples of a mip ray: the brick's, from sample k0 to k1 - 1. */
+typedef struct VfSeg {
+    double k0, k1;
+    long long bi;
+    bool inner;
+} VfSeg;
+
+#define VF_SEGS 256
+
+/* The samples of s: the ray's maximum *best, first reached at *tbest.  A
+ * cell whose corners cannot give more than best (or best again before
+ * tbest) is passed over with one load. */
+static inline void
+vf_mip_seg(const VCtx *c, const VfSeg *s, const double oi[3], const double di[3],
+           float *best, double *tbest)
+{
+    const float *cmax = c->br->cmax;
+    double step = c->step;
+    int ns = (int)(s->k1 - s->k0);
+    double t = s->k0 * step;
+    float p0[3] = { (float)(oi[0] + t * di[0]), (float)(oi[1] + t * di[1]),
+                    (float)(oi[2] + t * di[2]) };
+    float dp[3] = { (float)(di[0] * step), (float)(di[1] * step), (float)(di[2] * step) };
+    float b = *best;
+    double tb = *tbest;
+    for (int j = 0; j < ns; j++) {
+        float q[3] = { p0[0] + (float)j * dp[0], p0[1] + (float)j * dp[1],
+                       p0[2] + (float)j * dp[2] };
+        float fr[3];
+        size_t at = vf_cell_f(c, q, fr, s->inner);
+        if (cmax && cmax[at] <= b && (cmax[at] < b || (s->k0 + j) * step >= tb)) {
+            continue;
+        }
+        float f = vf_value(c, at, fr);
+        double ts = (s->k0 + j) * step;
+        if (f > b || (f == b && !(ts >= tb))) {
+            b = f;
+            tb = ts;
+        }
+    }
+    *best = b;
+    *tbest = tb;
+}
+
+/* mip: the ray's bricks are listed first, the one with the largest maximum
+ * sampled first, so that the ray's maximum is high early and the others
+ * that cannot beat it (nor reach it earlier: the depth is that of the
+ * first occurrence) are passed over.  The order changes no result: the
+ * maximum is the largest sample, its depth the smallest parameter where it
+ * occurs. */
 void
 vren_ray_mip(const VCtx *c, double px, double py, float *pix, float *dep)
 {
@@ -508,7 +558,7 @@ vren_ray_mip(const VCtx *c, double px, double py, float *pix, float *dep)
         double idi[3] = { di[0] != 0 ? 1.0 / di[0] : 0, di[1] != 0 ? 1.0 / di[1] : 0,
                           di[2] != 0 ? 1.0 / di[2] : 0 };
         double kk = vf_ceil(t0 / step), kend = vf_floor(t1 / step);
-        const float *bmx = c->lv->mx, *cmax = c->br->cmax;
+        const float *bmx = c->lv->mx;
         VfWalk wk;
         if (kk <= kend) {
             double t = kk * step;
@@ -516,44 +566,51 @@ vren_ray_mip(const VCtx *c, double px, double py, float *pix, float *dep)
             vf_walk_init(c, &wk, p, oi, di, idi);
             any = true;
         }
-        while (kk <= kend) {
+        VfSeg seg[VF_SEGS];
+        int ns = 0, top = -1;
+        bool more = kk <= kend;
+        while (more && kk <= kend) {
             double te = vf_walk_exit(&wk);
             double tn = te < INFINITY ? vf_ceil(te * istep) : kend + 1;
             tn = tn < kend + 1 ? tn : kend + 1;
-            long long bi = wk.bi;
-            bool inner = vf_inner(c, wk.b);
-            bool more = vf_walk_next(c, &wk);
-            if (tn <= kk || (!o->no_skip && bmx[bi] <= best)) {
-                kk = tn > kk ? tn : kk;
-                if (!more) {
-                    break;
+            if (tn > kk) {
+                if (ns == VF_SEGS) {
+                    break;      /* a very long ray: the rest in order below */
                 }
+                VfSeg *s = &seg[ns];
+                s->k0 = kk;
+                s->k1 = tn;
+                s->bi = wk.bi;
+                s->inner = vf_inner(c, wk.b);
+                top = top < 0 || bmx[s->bi] > bmx[seg[top].bi] ? ns : top;
+                ns++;
+                kk = tn;
+            }
+            more = vf_walk_next(c, &wk);
+        }
+        if (top >= 0) {
+            vf_mip_seg(c, &seg[top], oi, di, &best, &tbest);
+        }
+        for (int i = 0; i < ns; i++) {
+            const VfSeg *s = &seg[i];
+            float m = bmx[s->bi];
+            if (i == top || (!o->no_skip && m <= best && (m < best || s->k0 * step >= tbest))) {
                 continue;
             }
-            int ns = (int)(tn - kk);
-            size_t at;
-            float fr[3];
-            double t = kk * step;
-            float p0[3] = { (float)(oi[0] + t * di[0]), (float)(oi[1] + t * di[1]),
-                            (float)(oi[2] + t * di[2]) };            float dp[3] = { (float)(di[0] * step), (float)(di[1] * step),
-                            (float)(di[2] * step) };
-            for (int j = 0; j < ns; j++) {
-                float q[3] = { p0[0] + (float)j * dp[0], p0[1] + (float)j * dp[1],
-                               p0[2] + (float)j * dp[2] };
-                at = vf_cell_f(c, q, fr, inner);
-                if (cmax && cmax[at] <= best) {
-                    continue;
-                }
-                float f = vf_value(c, at, fr);
-                if (f > best) {
-                    best = f;
-                    tbest = (kk + j) * step;
-                }
+            vf_mip_seg(c, s, oi, di, &best, &tbest);
+        }
+        /* what did not fit the list, in order */
+        while (more && kk <= kend) {
+            double te = vf_walk_exit(&wk);
+            double tn = te < INFINITY ? vf_ceil(te * istep) : kend + 1;
+            tn = tn < kend + 1 ? tn : kend + 1;
+            VfSeg s = { kk, tn, wk.bi, vf_inner(c, wk.b) };
+            float m = bmx[s.bi];
+            if (tn > kk && (o->no_skip || m > best || (m == best && !(s.k0 * step >= tbest)))) {
+                vf_mip_seg(c, &s, oi, di, &best, &tbest);
             }
-            kk = tn;
-            if (!more) {
-                break;
-            }
+            kk = tn > kk ? tn : kk;
+            more = vf_walk_next(c, &wk);
         }
     }
     pix[0] = (any && best > -INFINITY) ? best : NAN;
