@@ -9,7 +9,9 @@
  *       core.  RMSE (8-bit values 0..255, all pixels and channels) and PSNR
  *       dB of the last frame against a reference of the same scene at step
  *       1/VREN_REF_DIV voxel (default 16), rendered once, untimed, on all
- *       cores.  OUT.png: the last frame as the CLI would write it.
+ *       cores.  OUT.png: the last frame as the CLI would write it.  Then
+ *       the same at the steps of VREN_STEPS (voxels, default 2,0.5,0.25),
+ *       each line ending in " step=S".
  *   bench_vren acc FILE PRESET W
  *       the speed/accuracy table: steps 2, 1, 0.5, 0.25 voxel and previews
  *       2, 4 against a reference at step 1/16 voxel, RMSE and PSNR as above,
@@ -308,6 +310,35 @@ main(int argc, char **argv)
             return fail(&e, br, v, ref);
         }
         img_free(im);
+    }
+    /* VREN_STEPS: more steps (voxels), each line with " step=S", for the
+     * comparison at equal error in run_vren.sh */
+    const char *sl = getenv("VREN_STEPS");
+    sl = sl ? sl : "2,0.5,0.25";
+    for (const char *t = sl; *t;) {
+        char *end;
+        double st = strtod(t, &end);
+        if (end == t) {
+            break;
+        }
+        t = *end == ',' ? end + 1 : end;
+        if (!(st > 0) || st == 1) {
+            continue;
+        }
+        o.step = st * min_spacing(v);
+        for (int k = 0; k < nth; k++) {
+            o.threads = ths[k];
+            double tw, tc;
+            Img *im = NULL;
+            if (timed(NULL, v, &o, 1, &tw, &tc, &e) || timed(&im, v, &o, reps, &tw, &tc, &e)) {
+                return fail(&e, br, v, ref);
+            }
+            double r = rmse(im, ref, &o.tf);
+            printf("vren-%s %s %d %.2f %.2f %.2f %.3f %.2f step=%g\n", argv[3], argv[2],
+                   o.threads, tw, tc, bms, r, psnr(r), st);
+            fflush(stdout);
+            img_free(im);
+        }
     }
     img_free(ref);
     vren_bricks_free(br);

@@ -16,6 +16,9 @@
 # A NAME@eqerr line follows each: the same anamica frame against VTK at its
 # fastest sample distance (1, or VREN_PEER_STEPS voxels: 0.5, 0.25, 0.125)
 # whose error is at most anamica's: the comparison "at equal or lower error".
+# Then NAME@vtkstepS lines: VTK at sample distance S against the cheapest
+# anamica step (1, or VREN_STEPS: 2, 0.5, 0.25) whose error is at most VTK's
+# there (the ratio anamica / VTK at equal or lower error, both directions).
 # VREN_PNG=DIR: also writes each scene's last frames, DIR/anamica-NAME-PRESET.png
 # and DIR/vtk-NAME-PRESET.png.
 B=${1:-build}
@@ -57,6 +60,12 @@ for spec in "ch2@512x512 $S/ch2.nii.gz skin brain vessels" \
     done
 done
 awk '
+    $1 != "peer" && NF >= 9 {
+        # anamica at another step: for the comparison at equal error
+        k = $1 " " $2 " " $3; na2[k]++
+        ams[k, na2[k]] = $4; arm[k, na2[k]] = $7; ast[k, na2[k]] = substr($9, 6)
+        next
+    }
     $1 != "peer" {
         key = $1 " " $2 " " $3; ms[key] = $4; cpu[key] = $5; order[++n] = key
         err[key] = "rmse=" $7 "/psnr=" $8; armse[key] = $7
@@ -92,6 +101,24 @@ awk '
                     printf "%-16s %-28s %7s %12.1f %22s %7.2f vtk_rmse=%s at step %s (anamica %s)\n",
                            f[1] "@eqerr", f[2], f[3], ms[k], "vtk=" bm, ms[k] / bm, br, bs,
                            armse[k]
+                    # each VTK sample distance against the cheapest anamica step
+                    # whose error is at most the error VTK has there
+                    for (j = 0; j <= ns2[k]; j++) {
+                        vm = j ? sms[k, j] : peer[k]; vr = j ? srm[k, j] : prm[k]
+                        vs = j ? sst[k, j] : 1
+                        am = ""; as = ""; ar = ""
+                        if (armse[k] + 0 <= vr + 0) { am = ms[k]; as = 1; ar = armse[k] }
+                        for (i2 = 1; i2 <= na2[k]; i2++) {
+                            if (arm[k, i2] + 0 <= vr + 0 && (am == "" || ams[k, i2] + 0 < am + 0)) {
+                                am = ams[k, i2]; as = ast[k, i2]; ar = arm[k, i2]
+                            }
+                        }
+                        if (am != "") {
+                            printf "%-16s %-28s %7s %12.1f %22s %7.2f rmse=%s at step %s, vtk_rmse=%s at step %s\n",
+                                   f[1] "@vtkstep" vs, f[2], f[3], am, "vtk=" vm, am / vm, ar, as,
+                                   vr, vs
+                        }
+                    }
                 } else if (ns2[k] > 0) {
                     lo = prm[k]
                     for (j = 1; j <= ns2[k]; j++) { lo = srm[k, j] + 0 < lo + 0 ? srm[k, j] : lo }
