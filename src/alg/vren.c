@@ -2,7 +2,6 @@
 #include "vren.h"
 
 #include <math.h>
-#include <stdlib.h>
 #include <pthread.h>
 #include <stddef.h>
 #include <stdatomic.h>
@@ -1063,7 +1062,7 @@ vren_render(Img **img, Img **depth, Vol *v, const VrenOpts *o, Progress *pg, Err
         }
         c.br = own;
     }
-    c.lv = &c.br->lv[getenv("LV") ? atoi(getenv("LV")) : (o->tf.mode == TF_MIP ? 1 : 0)];
+    c.lv = &c.br->lv[o->tf.mode == TF_MIP ? 1 : 0];
     size_t nbt = (size_t)c.lv->nb[0] * (size_t)c.lv->nb[1] * (size_t)c.lv->nb[2];
     c.active = alloc_array(nbt, 1, "volume bricks", e);
     c.bgmax = alloc_array(nbt, sizeof *c.bgmax, "volume bricks", e);
@@ -1071,11 +1070,11 @@ vren_render(Img **img, Img **depth, Vol *v, const VrenOpts *o, Progress *pg, Err
     Img *im = NULL, *dp = NULL;
     if (c.active && c.bgmax) {
         im = img_new(o->view.w, o->view.h, nc, e);
-        if (im) {
+        if (im && depth) {
             dp = img_new(o->view.w, o->view.h, 1, e);
         }
     }
-    if (!dp) {
+    if (!im || (depth && !dp)) {
         rc = e->code ? e->code : ERR_NOMEM;
         goto fail;
     }
@@ -1153,7 +1152,9 @@ vren_render(Img **img, Img **depth, Vol *v, const VrenOpts *o, Progress *pg, Err
         goto fail;
     }
     vren_img_meta(im, &c.cam);
-    vren_img_meta(dp, &c.cam);
+    if (dp) {
+        vren_img_meta(dp, &c.cam);
+    }
     alloc_free(c.active);
     alloc_free(c.bgmax);
     vren_fast_free(&c);

@@ -21,6 +21,9 @@
  * Presets as the CLI: CT (HU) when the smallest value is below -500. */
 #include <math.h>
 #include <stdio.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -248,6 +251,11 @@ fail(Err *e, VrenBricks *br, Vol *v, Img *ref)
 int
 main(int argc, char **argv)
 {
+#ifdef __GLIBC__
+    /* as the anamica binary (src/cli/main.c): frames reuse heap memory */
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 128 << 20);
+#endif
     if (argc == 5 && !strcmp(argv[1], "acc")) {
         return accuracy(argv[2], argv[3], atoi(argv[4]));
     }
