@@ -587,12 +587,119 @@ step_for_error(void)
     vol_unref(v);
 }
 
+/* The fast loops (per-volume bricks with the gradient cache) against the
+ * general one (bricks without it) where rays run along faces and edges:
+ * views straight down each axis, oblique and perspective views, on
+ * Shepp-Logan and on a non-cubic, anisotropic, mirrored volume (the
+ * border bricks' clamping, the brick walk's last bricks).  Within float
+ * rounding of each other (no seam at brick or tile borders: 1 and 4
+ * threads identical), no NaN in composite pictures, mip's misses the same. */
+static void
+fast_path_edges(void)
+{
+    Err e;
+    err_clear(&e);
+    Vol *vols[2] = { NULL, NULL };
+    T_EQ(phantom_make(&vols[0], PHANTOM_SHEPP_LOGAN, 40, 1.0, NULL, &e), ERR_OK);
+    size_t dims[3] = { 23, 31, 17 };
+    vols[1] = vol_new(VOL_F32, dims, "blob", &e);
+    T_CHECK(vols[1] != NULL);
+    if (!vols[0] || !vols[1]) {
+        vol_unref(vols[0]);
+        vol_unref(vols[1]);
+        return;
+    }
+    float *fv = vols[1]->data;
+    for (size_t z = 0; z < dims[2]; z++) {
+        for (size_t y = 0; y < dims[1]; y++) {
+            for (size_t x = 0; x < dims[0]; x++) {
+                double dx = (x - 11.0) / 9, dy = (y - 15.0) / 12, dz = (z - 8.0) / 6;
+                fv[x + dims[0] * (y + dims[1] * z)] =
+                    (float)(1.0 / (1.0 + 4 * (dx * dx + dy * dy + dz * dz)));
+            }
+        }
+    }
+    Mat4 m;
+    mat4_identity(&m);
+    m.m[0][0] = 1.3;
+    m.m[1][1] = -0.8;   /* mirrored */
+    m.m[2][2] = 2.0;
+    vol_geometry_set(vols[1], &m, vols[1]->xform);
+    static const double views[][3] = {
+        { 0, 0, 0 }, { 90, 0, 0 }, { 180, 0, 0 }, { -90, 0, 0 }, { 0, 90, 0 }, { 0, -90, 0 },
+        { 33, 21, 0 }, { -140, -55, 0 }, { 20, 10, 1 },
+    };
+    for (int vi = 0; vi < 2; vi++) {
+        Vol *v = vols[vi];
+        VrenBricks *bg = NULL, *bn = NULL;
+        T_EQ(vren_bricks_new(&bg, v, &e), ERR_OK);
+        T_EQ(vren_bricks_make(&bn, v, false, &e), ERR_OK);
+        for (int mode = 0; mode < 3; mode++) {
+            VrenOpts o;
+            vren_opts_default(&o);
+            if (mode == 0) {
+                tf_surface(&o.tf, vi ? 0.5 : 0.25, 1.5, 1.0, T_WHITE);
+            } else if (mode == 1) {
+                T_EQ(tf_preset(&o.tf, "brain", false, 0, 1, &e), ERR_OK);
+            } else {
+                o.tf.mode = TF_MIP;
+                o.tf.lo = 0;
+                o.tf.hi = 1;
+            }
+            o.view.w = 45;
+            o.view.h = 38;
+            for (size_t k = 0; k < sizeof views / sizeof views[0]; k++) {
+                o.view.az = views[k][0];
+                o.view.el = views[k][1];
+                o.view.perspective = views[k][2] > 0;
+                Img *a = NULL, *b = NULL, *c = NULL;
+                o.threads = 1;
+                o.bricks = bg;
+                T_EQ(vren_render(&a, NULL, v, &o, NULL, &e), ERR_OK);
+                o.threads = 4;
+                T_EQ(vren_render(&c, NULL, v, &o, NULL, &e), ERR_OK);
+                o.bricks = bn;
+                T_EQ(vren_render(&b, NULL, v, &o, NULL, &e), ERR_OK);
+                T_CHECK(img_same(a, c));
+                bool ok = a && b;
+                double md = 0;
+                size_t n = a ? (size_t)a->w * (size_t)a->h * (size_t)a->nc : 0;
+                for (size_t i = 0; ok && i < n; i++) {
+                    bool na = isnan(a->data[i]), nb = isnan(b->data[i]);
+                    if (mode < 2 && (na || nb)) {
+                        ok = false;
+                    } else if (na != nb) {
+                        ok = false;
+                    } else if (!na) {
+                        double d = fabs((double)a->data[i] - (double)b->data[i]);
+                        md = d > md ? d : md;
+                    }
+                }
+                T_CHECK(ok);
+                T_CHECK(md <= (mode < 2 ? 1.0 : 1e-5));
+                if (!ok || md > (mode < 2 ? 1.0 : 1e-5)) {
+                    printf("  vren: volume %d mode %d view %g/%g/%g: max diff %g\n", vi, mode,
+                           views[k][0], views[k][1], views[k][2], md);
+                }
+                img_free(a);
+                img_free(b);
+                img_free(c);
+            }
+        }
+        vren_bricks_free(bg);
+        vren_bricks_free(bn);
+    }
+    vol_unref(vols[0]);
+    vol_unref(vols[1]);
+}
+
 void t_vren(void);
 void
 t_vren(void)
 {
     T_RUN(tf_levoy);
     T_RUN(step_for_error);
+    T_RUN(fast_path_edges);
     T_RUN(mip_sphere_analytic);
     T_RUN(slab_closed_form);
     T_RUN(shaded_const_no_nan);
