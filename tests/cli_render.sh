@@ -145,5 +145,20 @@ if command -v script >/dev/null 2>&1; then
         "$T/play")
     [ "$n" = 4 ] && ok || bad "--play: $n cursor restores, want 4 (3 frames + the end)"
 fi
+# --max-error: the step from an error target, measured for the scene
+expect 0 "$A" render "$T/sph.nii" --mode surface --level 0 --size 64x64 --max-error 2 --json \
+    -o "$T/e2.png"
+has "$T/out" '"error_met": true'
+s2=$(sed -n 's/.*"step_mm": \([0-9.e+-]*\).*/\1/p' "$T/out")
+e2=$(sed -n 's/.*"error_estimate": \([0-9.e+-]*\).*/\1/p' "$T/out")
+expect 0 "$A" render "$T/sph.nii" --mode surface --level 0 --size 64x64 --max-error 0.3 --json \
+    -o "$T/e3.png"
+s3=$(sed -n 's/.*"step_mm": \([0-9.e+-]*\).*/\1/p' "$T/out")
+awk -v a="$s2" -v b="$s3" -v e="$e2" 'BEGIN { exit !(b + 0 < a + 0 && e + 0 <= 2) }' && ok ||
+    bad "--max-error 0.3 gave step $s3, not below the step $s2 of 2 (estimate $e2)"
+expect 0 "$A" render "$T/sph.nii" --mode mip --size 48x48 --max-error 1 -o "$T/e4.png"
+has "$T/out" "estimated error"
+expect 2 "$A" render "$T/sph.nii" --mode mip --max-error 0 -o "$T/x.png"
+expect 2 "$A" render "$T/sph.nii" --mode mip --max-error 1 --step 0.5 -o "$T/x.png"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
