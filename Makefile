@@ -126,9 +126,15 @@ check-deps:
 	    || (echo "the core must not print" && false)
 	@echo "check-deps: ok"
 
+# Lines over 100 characters (printed as file:line): the C under src/ and tests/,
+# the test and CI scripts.  /dev/null: grep never reads stdin, -H names each file.
+LINT_SCRIPTS = $(wildcard tests/*.sh tests/*/*.sh tests/*/*.py .ci/*)
 lint: check-deps
 	@! grep -rnP '\t' src tests --include=*.c --include=*.h || (echo "tabs found" && false)
 	@! grep -rnE ' +$$' src tests --include=*.c --include=*.h || (echo "trailing space" && false)
+	@! { LC_ALL=C.UTF-8 grep -rnE '^.{101}' src tests --include=*.c --include=*.h; \
+	     LC_ALL=C.UTF-8 grep -HnE '^.{101}' /dev/null $(LINT_SCRIPTS); } | cut -d: -f1,2 | grep . \
+	    || (echo "lines over 100 characters" && false)
 	@echo "lint: ok"
 
 clean:

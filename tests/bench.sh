@@ -6,7 +6,8 @@
 B=${1:-build}
 set -e
 "$B/anamica" convert samples/ch2.nii.gz "$B/ch2.nii" 2>/dev/null
-ARGS="load-nii.gz samples/ch2.nii.gz load-nii $B/ch2.nii load-nii.gz samples/stent.nii.gz slice samples/ch2.nii.gz"
+ARGS="load-nii.gz samples/ch2.nii.gz load-nii $B/ch2.nii"
+ARGS="$ARGS load-nii.gz samples/stent.nii.gz slice samples/ch2.nii.gz"
 "$B/bench_io" $ARGS > "$B/bench-anamica.txt"
 PY=/usr/bin/python3
 if [ -x "$PY" ]; then
@@ -16,7 +17,8 @@ else
 fi
 printf '%-16s %-28s %7s %12s %22s %7s\n' method input threads anamica_ms peer_ms ratio
 while read -r name input ms; do
-    peer=$(awk -v n="$name" -v i="$input" '$1 == n && $3 == i { print $2 " " $4 }' "$B/bench-peer.txt" | head -n 1)
+    peer=$(awk -v n="$name" -v i="$input" '$1 == n && $3 == i { print $2 " " $4 }' \
+        "$B/bench-peer.txt" | head -n 1)
     if [ -n "$peer" ]; then
         pn=${peer% *}; pm=${peer#* }
         ratio=$(awk -v a="$ms" -v b="$pm" 'BEGIN { printf "%.2f", a / b }')
@@ -33,8 +35,10 @@ if [ -x /usr/bin/time ]; then
     for cmd in info slice; do
         extra=""
         [ $cmd = slice ] && extra="-o $B/big.png"
-        kb=$( { /usr/bin/time -f "%M" "$B/anamica" $cmd "$B/big.raw" --raw 512,512,400 --type int16 $extra >/dev/null; } 2>&1 | tail -n 1)
-        printf '%-16s %-28s %7s %12s %22s %7s\n' "peak-MiB-$cmd" "raw 512x512x400 int16" 1 "$((kb / 1024))" "budget=1024" \
+        kb=$( { /usr/bin/time -f "%M" "$B/anamica" $cmd "$B/big.raw" --raw 512,512,400 \
+                    --type int16 $extra >/dev/null; } 2>&1 | tail -n 1)
+        printf '%-16s %-28s %7s %12s %22s %7s\n' "peak-MiB-$cmd" "raw 512x512x400 int16" 1 \
+            "$((kb / 1024))" "budget=1024" \
             "$(awk -v a="$kb" 'BEGIN { printf "%.2f", a / 1024 / 1024 }')"
     done
     rm -f "$B/big.raw" "$B/big.png"

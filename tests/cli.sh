@@ -16,7 +16,11 @@ expect() {
     want=$1; shift
     "$@" >"$T/out" 2>"$T/err"
     got=$?
-    if [ "$got" -eq "$want" ]; then ok; else bad "$* -> exit $got, want $want: $(head -c 300 "$T/err")"; fi
+    if [ "$got" -eq "$want" ]; then
+        ok
+    else
+        bad "$* -> exit $got, want $want: $(head -c 300 "$T/err")"
+    fi
 }
 # has FILE TEXT: FILE contains TEXT
 has() {
@@ -24,7 +28,8 @@ has() {
 }
 # png_size FILE -> "W H" from the IHDR chunk
 png_size() {
-    od -An -tu1 -j16 -N8 "$1" | awk '{ printf "%d %d\n", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8 }'
+    od -An -tu1 -j16 -N8 "$1" \
+        | awk '{ printf "%d %d\n", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8 }'
 }
 
 # info: every sample, with the facts from the data set's README
@@ -54,7 +59,11 @@ for f in ch2.nii.gz stent.nii.gz example4d.nii.gz small_64D.nii aniso_vox.nii.gz
          MR_small.dcm CT-MONO2-16-ankle.dcm dicom_series_CT5N FatMRISlice.png; do
     for ax in axial coronal sagittal; do
         expect 0 "$A" slice "$S/$f" --axis $ax -o "$T/s.png"
-        if [ "$(head -c 4 "$T/s.png" | od -An -c | tr -d ' ')" = "211PNG" ]; then ok; else bad "$f $ax: not a PNG"; fi
+        if [ "$(head -c 4 "$T/s.png" | od -An -c | tr -d ' ')" = "211PNG" ]; then
+            ok
+        else
+            bad "$f $ax: not a PNG"
+        fi
     done
 done
 # ch2 is 1 mm isotropic: axial 181 wide (x) by 217 high (y), sagittal 217 x 181

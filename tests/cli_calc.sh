@@ -17,17 +17,26 @@ expect() {
     want=$1; shift
     "$@" >"$T/out" 2>"$T/err"
     got=$?
-    if [ "$got" -eq "$want" ]; then ok; else bad "$* -> exit $got, want $want: $(head -c 300 "$T/err")"; fi
+    if [ "$got" -eq "$want" ]; then
+        ok
+    else
+        bad "$* -> exit $got, want $want: $(head -c 300 "$T/err")"
+    fi
 }
 # has FILE TEXT: FILE contains TEXT (fixed string)
 has() {
     if grep -q -F -- "$2" "$1"; then ok; else bad "$1 lacks '$2': $(head -c 300 "$1")"; fi
 }
 png_size() {
-    od -An -tu1 -j16 -N8 "$1" | awk '{ printf "%d %d\n", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8 }'
+    od -An -tu1 -j16 -N8 "$1" \
+        | awk '{ printf "%d %d\n", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8 }'
 }
 is_png() {
-    if [ "$(head -c 4 "$1" | od -An -c | tr -d ' ')" = "211PNG" ]; then ok; else bad "$1: not a PNG"; fi
+    if [ "$(head -c 4 "$1" | od -An -c | tr -d ' ')" = "211PNG" ]; then
+        ok
+    else
+        bad "$1: not a PNG"
+    fi
 }
 
 CT=$S/CT_small.dcm
@@ -49,7 +58,8 @@ has "$T/out" '"dims": [128, 128, 1]'
 expect 0 "$A" calc 'a - a' a=$CT -o "$T/z.mha" --json
 has "$T/out" '"range": [0, 0]'
 # two inputs; slices of a volume with --axis/--index
-expect 0 "$A" calc 'd = (x - y) / 2' x=$S/stent.nii.gz y=$S/stent.nii.gz --axis axial --index 100 -o "$T/d.png" --json
+expect 0 "$A" calc 'd = (x - y) / 2' x=$S/stent.nii.gz y=$S/stent.nii.gz --axis axial --index 100 \
+    -o "$T/d.png" --json
 has "$T/out" '"range": [0, 0]'
 expect 0 "$A" calc 'r = clamp(gauss(a, 1.5), 0, 200) + laplace(a, 8)' a=$CT -o "$T/r.png"
 expect 0 "$A" calc 'b = a + sobel(a)' a=$CT --window -200:600 -o "$T/w.png" --json

@@ -15,16 +15,25 @@ expect() {
     want=$1; shift
     "$@" >"$T/out" 2>"$T/err"
     got=$?
-    if [ "$got" -eq "$want" ]; then ok; else bad "$* -> exit $got, want $want: $(head -c 300 "$T/err")"; fi
+    if [ "$got" -eq "$want" ]; then
+        ok
+    else
+        bad "$* -> exit $got, want $want: $(head -c 300 "$T/err")"
+    fi
 }
 has() {
     if grep -q -- "$2" "$1"; then ok; else bad "$1 lacks '$2': $(head -c 300 "$1")"; fi
 }
 png_size() {
-    od -An -tu1 -j16 -N8 "$1" | awk '{ printf "%d %d\n", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8 }'
+    od -An -tu1 -j16 -N8 "$1" \
+        | awk '{ printf "%d %d\n", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8 }'
 }
 is_png() {
-    if [ "$(head -c 4 "$1" | od -An -c | tr -d ' ')" = "211PNG" ]; then ok; else bad "$1: not a PNG"; fi
+    if [ "$(head -c 4 "$1" | od -An -c | tr -d ' ')" = "211PNG" ]; then
+        ok
+    else
+        bad "$1: not a PNG"
+    fi
 }
 
 # every filter on a CT slice and an MRI volume slice, PNG and float outputs

@@ -13,7 +13,11 @@ expect() {
     want=$1; shift
     "$@" >"$T/out" 2>"$T/err"
     got=$?
-    if [ "$got" -eq "$want" ]; then ok; else bad "$* -> exit $got, want $want: $(head -c 300 "$T/err")"; fi
+    if [ "$got" -eq "$want" ]; then
+        ok
+    else
+        bad "$* -> exit $got, want $want: $(head -c 300 "$T/err")"
+    fi
 }
 has() {
     if grep -q -- "$2" "$1"; then ok; else bad "$1 lacks '$2': $(head -c 300 "$1")"; fi
@@ -30,8 +34,10 @@ has "$T/out" '"genus": 0'
 has "$T/out" '"components": 1,'
 has "$T/out" '"degenerate": 0, "duplicate": 0'
 # R = 16.8 mm: area 3546.7, volume 19861
-awk -F'"area_mm2": ' '{ split($2, a, ","); exit !(a[1] > 3530 && a[1] < 3560) }' "$T/out" && ok || bad "sphere area: $(cat "$T/out")"
-awk -F'"volume_mm3": ' '{ split($2, a, ","); exit !(a[1] > 19750 && a[1] < 19900) }' "$T/out" && ok || bad "sphere volume: $(cat "$T/out")"
+awk -F'"area_mm2": ' '{ split($2, a, ","); exit !(a[1] > 3530 && a[1] < 3560) }' "$T/out" \
+    && ok || bad "sphere area: $(cat "$T/out")"
+awk -F'"volume_mm3": ' '{ split($2, a, ","); exit !(a[1] > 19750 && a[1] < 19900) }' "$T/out" \
+    && ok || bad "sphere volume: $(cat "$T/out")"
 head -c 3 "$T/sph.ply" | grep -q ply && ok || bad "PLY magic"
 # a torus: genus 1
 expect 0 "$A" phantom torus --size 40 -o "$T/tor.nii"
@@ -65,10 +71,12 @@ expect 1 "$A" iso "$T/missing.nii" --level 0
 expect 1 "$A" iso "$T/sph.nii" --level 0 --mesh /nonexistent-dir/x.ply
 # rendering at the size asked for
 if [ -f "$S/ch2.nii.gz" ]; then
-    expect 0 "$A" iso "$S/ch2.nii.gz" --level 40.5 --json --render "$T/head.png" --az 30 --el 10 --size 320x240
+    expect 0 "$A" iso "$S/ch2.nii.gz" --level 40.5 --json --render "$T/head.png" \
+        --az 30 --el 10 --size 320x240
     has "$T/out" '"manifold": true'
     has "$T/out" '"degenerate": 0, "duplicate": 0'
-    wh=$(od -An -tu1 -j16 -N8 "$T/head.png" | awk '{ printf "%d %d", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8 }')
+    wh=$(od -An -tu1 -j16 -N8 "$T/head.png" \
+        | awk '{ printf "%d %d", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8 }')
     [ "$wh" = "320 240" ] && ok || bad "render size $wh"
 fi
 echo "$pass passed, $fail failed"

@@ -13,7 +13,11 @@ expect() {
     want=$1; shift
     "$@" >"$T/out" 2>"$T/err"
     got=$?
-    if [ "$got" -eq "$want" ]; then ok; else bad "$* -> exit $got, want $want: $(head -c 300 "$T/err")"; fi
+    if [ "$got" -eq "$want" ]; then
+        ok
+    else
+        bad "$* -> exit $got, want $want: $(head -c 300 "$T/err")"
+    fi
 }
 has() {
     if grep -q -- "$2" "$1"; then ok; else bad "$1 lacks '$2': $(head -c 300 "$1")"; fi

@@ -12,7 +12,11 @@ expect() {
     want=$1; shift
     "$@" >"$T/out" 2>"$T/err"
     got=$?
-    if [ "$got" -eq "$want" ]; then ok; else bad "$* -> exit $got, want $want: $(head -c 300 "$T/err")"; fi
+    if [ "$got" -eq "$want" ]; then
+        ok
+    else
+        bad "$* -> exit $got, want $want: $(head -c 300 "$T/err")"
+    fi
 }
 has() {
     if grep -q -- "$2" "$1"; then ok; else bad "$1 lacks '$2': $(head -c 300 "$1")"; fi
@@ -20,7 +24,8 @@ has() {
 expect 0 "$A" render --help
 has "$T/out" "usage: anamica render FILE --mode surface|transparent|mip"
 expect 0 "$A" phantom sphere --size 32 -o "$T/sph.nii"
-expect 0 "$A" render "$T/sph.nii" --mode surface --level 0 --size 40x30 --json --repeat 3 -o "$T/s.png"
+expect 0 "$A" render "$T/sph.nii" --mode surface --level 0 --size 40x30 --json --repeat 3 \
+    -o "$T/s.png"
 has "$T/out" '"w": 40, "h": 30'
 has "$T/out" '"repeat": 3'
 expect 0 "$A" render "$T/sph.nii" --mode mip --size 33x33 --depth "$T/d.png" -o "$T/m.png"
@@ -40,7 +45,8 @@ expect 2 "$A" render "$T/sph.nii" --preset liver -o "$T/x.png"
 expect 1 "$A" render "$T/sph.nii" --rehearse --entry 0,0,0 --target 0,0,0 --cut-size 2x2 -o "$T/r"
 expect 1 "$A" render "$T/sph.nii" --rehearse --entry 0,0,0 --target 0,0,900 --cut-size 2x2 -o "$T/r"
 # `anamica rehearse` is render --rehearse under its own name
-expect 0 "$A" rehearse samples/ch2.nii.gz --entry 0,80,30 --target 0,0,20 --rect 30,30 --steps 2 -o "$T/reh"
+expect 0 "$A" rehearse samples/ch2.nii.gz --entry 0,80,30 --target 0,0,20 --rect 30,30 --steps 2 \
+    -o "$T/reh"
 [ -s "$T/reh_001.png" ] && [ -s "$T/reh_002.png" ] && ok || bad "rehearse frames missing"
 has "$T/out" "step 2 depth"
 # one animated PNG when -o ends in .apng: the same frames as the numbered PNGs

@@ -13,7 +13,11 @@ expect() {
     want=$1; shift
     "$@" >"$T/out" 2>"$T/err"
     got=$?
-    if [ "$got" -eq "$want" ]; then ok; else bad "$* -> exit $got, want $want: $(head -c 300 "$T/err")"; fi
+    if [ "$got" -eq "$want" ]; then
+        ok
+    else
+        bad "$* -> exit $got, want $want: $(head -c 300 "$T/err")"
+    fi
 }
 has() {
     if grep -q -- "$2" "$1"; then ok; else bad "$1 lacks '$2': $(head -c 300 "$1")"; fi
@@ -29,7 +33,8 @@ expect 0 "$A" section "$T/ramp.nii" --point 0,0,3 --normal 0,0,1 --json -o "$T/a
 has "$T/out" '"width": 11, "height": 11, "spacing": 2'
 has "$T/out" '"corners": \[\[20, 20, 3\], \[0, 20, 3\], \[0, 0, 3\], \[20, 0, 3\]\]'
 has "$T/out" '"edges": "RLAP"'
-expect 0 "$A" section "$T/ramp.nii" --point 0,0,0 --normal 1,1,1 --spacing 0.5 --size 64x48 --json -o "$T/obl.mha"
+expect 0 "$A" section "$T/ramp.nii" --point 0,0,0 --normal 1,1,1 --spacing 0.5 --size 64x48 --json \
+    -o "$T/obl.mha"
 has "$T/out" '"width": 64, "height": 48, "spacing": 0.5'
 # the 1993 angles: 0,0,0,0 faces the viewer (coronal)
 expect 0 "$A" section "$T/ramp.nii" --point 0,0,0 --angles 0,0,0,0 --json -o "$T/cor.png"
@@ -42,7 +47,8 @@ has "$T/err" "zero length"
 expect 2 "$A" section "$T/ramp.nii" --point 0,0,0 -o "$T/x.png"
 expect 2 "$A" section "$T/ramp.nii" --point 0,0,0 --normal 0,0,1 --spacing 0 -o "$T/x.png"
 # curved: two points on the middle axial slice: a straight 10 mm segment
-expect 0 "$A" section "$T/ramp.nii" --curve --axis axial --index 5 --points "1,1;6,1" --json -o "$T/c.png" --surface "$T/c3.png" --size 64x64
+expect 0 "$A" section "$T/ramp.nii" --curve --axis axial --index 5 --points "1,1;6,1" --json \
+    -o "$T/c.png" --surface "$T/c3.png" --size 64x64
 has "$T/out" '"length_mm": 10, "width": 6, "height": 11'
 has "$T/out" '"sweep": \[0, 0, 1\]'
 expect 1 "$A" section "$T/ramp.nii" --curve --points "1,1" -o "$T/c.png"
@@ -51,9 +57,11 @@ expect 2 "$A" section "$T/ramp.nii" --curve --points "1,1;x" -o "$T/c.png"
 head -c 4 "$T/c3.png" | grep -q PNG && ok || bad "surface PNG"
 # cut-outs of a sphere
 expect 0 "$A" phantom sphere --size 24 -o "$T/sph.nii"
-expect 0 "$A" cutout "$T/sph.nii" --level 0 --plane 12,12,12,0,1,0 --az 40 --el 20 --size 64x64 -o "$T/cut.png"
+expect 0 "$A" cutout "$T/sph.nii" --level 0 --plane 12,12,12,0,1,0 --az 40 --el 20 --size 64x64 \
+    -o "$T/cut.png"
 expect 0 "$A" cutout "$T/sph.nii" --level 0 --box 12:30,12:30,12:30 --size 64x64 -o "$T/box.png"
-expect 0 "$A" cutout "$T/sph.nii" --level 0 --plane 12,12,12,0,0,1 --template --size 64x64 -o "$T/tpl.png"
+expect 0 "$A" cutout "$T/sph.nii" --level 0 --plane 12,12,12,0,0,1 --template --size 64x64 \
+    -o "$T/tpl.png"
 expect 2 "$A" cutout "$T/sph.nii" --level 0 -o "$T/x.png"
 expect 2 "$A" cutout "$T/sph.nii" --level 0 --box 1:0,0:1,0:1 -o "$T/x.png"
 expect 1 "$A" cutout "$T/sph.nii" --level 100 --plane 0,0,0,0,1,0 -o "$T/x.png"

@@ -40,10 +40,12 @@ waitlog() {
 # lineof FILE PATTERN: number of the first line matching PATTERN (empty when none)
 lineof() { grep -n -- "$2" "$1" | head -1 | cut -d: -f1; }
 keys() { tmux send-keys -t "$S" "$@"; sleep 0.3; }
+# the viewer on the sample, text only; each session adds its options
+VIEW="$A view samples/ch2.nii.gz --graphics none"
 
 cd "$T" || exit 1
 cp -r "$OLDPWD/samples" .
-tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$A view samples/ch2.nii.gz --graphics none --journal $T/journal.txt; sleep 30"
+tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$VIEW --journal $T/journal.txt; sleep 30"
 check "axial 90/180"
 check "coronal 108/216"
 check "sagittal 90/180"
@@ -115,14 +117,18 @@ keys F1
 check "Enter         place a point"
 keys q
 sleep 0.5
-if tmux capture-pane -p -t "$S" 2>/dev/null | grep -q "axial"; then bad "still running after q"; else ok; fi
-grep -q "anamica filter samples/ch2.nii.gz --axis coronal --index 110 --op gaussian --sigma 1.2" "$T/journal.txt" \
-    && ok || bad "journal lacks the filter command: $(cat "$T/journal.txt")"
-grep -q "anamica slice samples/ch2.nii.gz --axis coronal --index 110 .* -o view.png" "$T/journal.txt" \
-    && ok || bad "journal lacks the save command"
+if tmux capture-pane -p -t "$S" 2>/dev/null | grep -q "axial"; then
+    bad "still running after q"
+else
+    ok
+fi
+grep -q "anamica filter samples/ch2.nii.gz --axis coronal --index 110 --op gaussian --sigma 1.2" \
+    "$T/journal.txt" && ok || bad "journal lacks the filter command: $(cat "$T/journal.txt")"
+grep -q "anamica slice samples/ch2.nii.gz --axis coronal --index 110 .* -o view.png" \
+    "$T/journal.txt" && ok || bad "journal lacks the save command"
 # a second session: points, a distance, an oblique section, a curved section
 tmux kill-session -t "$S" 2>/dev/null
-tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "ANAMICA_UI_LOG=$T/ui2.log $A view samples/ch2.nii.gz --graphics none; sleep 30"
+tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "ANAMICA_UI_LOG=$T/ui2.log $VIEW; sleep 30"
 check "axial 90/180"
 keys Enter
 check "point 1 placed"
@@ -186,7 +192,8 @@ sleep 1
 # bricks): every outdated view's job is cancelled, only the last view is
 # rendered in full, shown and journalled
 tmux kill-session -t "$S" 2>/dev/null
-tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "ANAMICA_UI_LOG=$T/ui3.log $A view samples/ch2.nii.gz --graphics none --journal $T/j3.txt; sleep 30"
+tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 \
+    "ANAMICA_UI_LOG=$T/ui3.log $VIEW --journal $T/j3.txt; sleep 30"
 check "axial 90/180"
 keys F10 s r
 check "Volume rendering"
@@ -200,7 +207,8 @@ grep -q "gen 5 full shown az -60 el 0 " "$T/ui3.log" && [ "$n" = 1 ] && ok \
 grep -q "gen [1-4] preview .* shown" "$T/ui3.log" && bad "an outdated preview was shown" || ok
 n=$(grep -c "anamica render" "$T/j3.txt")
 grep -q "anamica render samples/ch2.nii.gz --mode surface --preset skin --az -60 --el 0 " \
-    "$T/j3.txt" && [ "$n" = 1 ] && ok || bad "journal: not the final render alone: $(cat "$T/j3.txt")"
+    "$T/j3.txt" && [ "$n" = 1 ] \
+    && ok || bad "journal: not the final render alone: $(cat "$T/j3.txt")"
 screen | grep -q "volume rendering surface skin (preview)" && bad "still marked preview" || ok
 keys F9
 keys F6
@@ -208,10 +216,11 @@ check "done .* rendering surface skin az -60 el 0 (preview)"
 check "done .* rendering surface skin az -60 el 0  *│"
 n=$(screen | grep -c "cancelled .* rendering surface skin az \(0\|-15\|-30\|-45\) el 0 (preview)")
 [ "$n" = 4 ] && ok || bad "job list: $n of 4 outdated previews cancelled"; [ "$n" = 4 ] || screen
-screen | grep -q "done .* az \(0\|-15\|-30\|-45\) el 0" && bad "an outdated view's job finished" || ok
+screen | grep -q "done .* az \(0\|-15\|-30\|-45\) el 0" \
+    && bad "an outdated view's job finished" || ok
 # surgery rehearsal: entry placed in front, target behind it, then deeper
 tmux kill-session -t "$S" 2>/dev/null
-tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$A view samples/ch2.nii.gz --graphics none; sleep 30"
+tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$VIEW; sleep 30"
 check "axial 90/180"
 keys S-Up S-Up S-Up S-Up S-Up S-Up S-Up S-Up S-Up
 keys Enter
@@ -225,7 +234,7 @@ keys PageDown
 check "rehearsal step 2 of 5"
 # the focused window's pop-up menu (F5), zoom (F6) and move (F7)
 tmux kill-session -t "$S" 2>/dev/null
-tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$A view samples/ch2.nii.gz --graphics none; sleep 30"
+tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$VIEW; sleep 30"
 check "axial 90/180"
 keys F5
 check "image window"
@@ -238,11 +247,12 @@ keys F6
 check "coronal 108/216"
 keys F7
 sleep 0.3
-screen | sed -n 2p | grep -q "coronal 108/216.*axial 90/180" && ok || bad "F7 did not move axial after coronal: $(screen | sed -n 2p)"
+screen | sed -n 2p | grep -q "coronal 108/216.*axial 90/180" \
+    && ok || bad "F7 did not move axial after coronal: $(screen | sed -n 2p)"
 keys q
 # the journal survives a crash: kill -9 the viewer, the lines are there
 tmux kill-session -t "$S" 2>/dev/null
-tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$A view samples/ch2.nii.gz --graphics none --journal $T/crash.txt; sleep 30"
+tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$VIEW --journal $T/crash.txt; sleep 30"
 check "axial 90/180"
 keys g Enter
 check "gaussian of axial"

@@ -48,23 +48,8 @@ vf_splat(float x)
     return r;
 }
 
-/* The cell of index point p (clamped to the volume) and its fractions. */
-static inline size_t
-vf_cell(const VCtx *c, const double p[3], int i0[3], float f[3])
-{
-    for (int a = 0; a < 3; a++) {
-        double q = p[a], hi = c->n[a] - 1;
-        q = q < 0 ? 0 : (q > hi ? hi : q);
-        int i = (int)q;
-        i = i > c->n[a] - 2 ? c->n[a] - 2 : i;
-        i0[a] = i;
-        f[a] = (float)(q - i);
-    }
-    return (size_t)i0[0] + (size_t)i0[1] * c->sy + (size_t)i0[2] * c->sz;
-}
-
-/* vf_cell for a float point: clamped (border bricks) or not (bricks whose
- * samples all lie inside [0, n - 2], vf_inner). */
+/* The cell of a float index point and its fractions: clamped (border
+ * bricks) or not (bricks whose samples all lie inside [0, n - 2], vf_inner). */
 static inline size_t
 vf_cell_f(const VCtx *c, const float p[3], float f[3], bool inner)
 {
@@ -117,26 +102,6 @@ vf_record(const VCtx *c, size_t at, const float f[3])
     return y0 + fz * (y1 - y0);
 }
 
-/* The ray's records VF_AHEAD samples on are asked for early: a sample's 4
- * cache lines are rarely in the cache yet, and the walk is predictable. */
-#define VF_AHEAD 4
-
-static inline void
-vf_prefetch(const VCtx *c, const float q[3])
-{
-    size_t at = 0, st[3] = { 1, c->sy, c->sz };
-    for (int a = 0; a < 3; a++) {
-        float x = q[a], hi = (float)(c->n[a] - 2);
-        x = x < 0 ? 0 : (x > hi ? hi : x);
-        at += (size_t)x * st[a];
-    }
-    const float *r = c->br->grad + 4 * at;
-    __builtin_prefetch(r);
-    __builtin_prefetch(r + 4 * c->sy);
-    __builtin_prefetch(r + 4 * c->sz);
-    __builtin_prefetch(r + 4 * (c->sy + c->sz));
-}
-
 /* The value alone from the plain floats (mip: a quarter of the memory). */
 static inline float
 vf_value(const VCtx *c, size_t at, const float f[3])
@@ -150,39 +115,6 @@ vf_value(const VCtx *c, size_t at, const float f[3])
     float c0 = c00 + f[1] * (c10 - c00);
     float c1 = c01 + f[1] * (c11 - c01);
     return c0 + f[2] * (c1 - c0);
-}
-
-static inline int
-vf_brick(const VCtx *c, const int i0[3], int b[3])
-{
-    for (int a = 0; a < 3; a++) {
-        b[a] = i0[a] >> c->lv->shift;
-    }
-    return b[0] + c->lv->nb[0] * (b[1] + c->lv->nb[1] * b[2]);
-}
-
-/* Ray parameter at which the ray leaves brick b (the same planes as
- * vren_brick_exit in vren.c). */
-static inline double
-vf_brick_exit(const VCtx *c, const int b[3], const double oi[3], const double idi[3],
-              const double di[3])
-{
-    double t = INFINITY;
-    for (int a = 0; a < 3; a++) {
-        if (di[a] > 0) {
-            double hi = (b[a] + 1) * c->lv->bs;
-            if (b[a] == c->lv->nb[a] - 1 || hi >= c->n[a] - 1) {
-                hi = c->n[a] - 0.5;
-            }
-            double ta = (hi - oi[a]) * idi[a];
-            t = ta < t ? ta : t;
-        } else if (di[a] < 0) {
-            double lo = b[a] == 0 ? -0.5 : b[a] * c->lv->bs;
-            double ta = (lo - oi[a]) * idi[a];
-            t = ta < t ? ta : t;
-        }
-    }
-    return t;
 }
 
 /* tf_classify in float for a sample of value f, gradient magnitude g and

@@ -79,13 +79,28 @@ extern const char *const cli_img_help;
 /* Output options shared by the image commands: -o/--output OUT,
  * --window LO:HI, --repeat N, --json, --no-labels.  cli_out_opt returns 1
  * when argv[*i] was one of them (advancing *i past a value), 0 when not,
- * and CLI_USAGE's negation when -o has no value (the message is printed). */
+ * and CLI_USAGE's negation when -o has no value (the message is printed).
+ * A command taking only some of them names those with cli_out_init_only;
+ * the others are not recognised, so they stay unknown options to it. */
+enum {
+    CLI_OUT_FILE = 1u << 0,   /* -o/--output OUT */
+    CLI_OUT_WINDOW = 1u << 1, /* --window LO:HI */
+    CLI_OUT_REPEAT = 1u << 2, /* --repeat N */
+    CLI_OUT_JSON = 1u << 3,   /* --json */
+    CLI_OUT_LABELS = 1u << 4, /* --no-labels */
+    CLI_OUT_ALL = (1u << 5) - 1,
+};
+
 typedef struct CliOut {
-    const char *out, *window, *repeat;
+    const char *out, *window, *repeat; /* NULL: not given; repeat defaults to "1" */
     bool json, labels;
+    unsigned accept; /* CLI_OUT_* bits: the options cli_out_opt recognises */
 } CliOut;
 
+/* Every output option accepted. */
 void cli_out_init(CliOut *o);
+/* Only the options in `accept` (CLI_OUT_* bits). */
+void cli_out_init_only(CliOut *o, unsigned accept);
 int cli_out_opt(CliOut *o, const char *cmd, char **argv, int argc, int *i);
 
 /* Numbers. */

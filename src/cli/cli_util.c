@@ -214,10 +214,12 @@ cli_labels_draw(Pix *p, const Img *im)
     int th = draw_text_height(scale), m = 2 * scale;
     const char *l = im->edge[IMG_EDGE_LEFT], *r = im->edge[IMG_EDGE_RIGHT];
     const char *t = im->edge[IMG_EDGE_TOP], *b = im->edge[IMG_EDGE_BOTTOM];
-    draw_text_halo(p, m, (p->h - th) / 2, l, scale, yellow, black);
-    draw_text_halo(p, p->w - m - draw_text_width(r, scale), (p->h - th) / 2, r, scale, yellow, black);
+    int mid_y = (p->h - th) / 2;
+    draw_text_halo(p, m, mid_y, l, scale, yellow, black);
+    draw_text_halo(p, p->w - m - draw_text_width(r, scale), mid_y, r, scale, yellow, black);
     draw_text_halo(p, (p->w - draw_text_width(t, scale)) / 2, m, t, scale, yellow, black);
-    draw_text_halo(p, (p->w - draw_text_width(b, scale)) / 2, p->h - m - th, b, scale, yellow, black);
+    draw_text_halo(p, (p->w - draw_text_width(b, scale)) / 2, p->h - m - th, b, scale, yellow,
+                   black);
 }
 
 int
@@ -280,32 +282,41 @@ cli_json_str(FILE *fp, const char *s)
 }
 
 void
-cli_out_init(CliOut *o)
+cli_out_init_only(CliOut *o, unsigned accept)
 {
     o->out = NULL;
     o->window = NULL;
     o->repeat = "1";
     o->json = false;
     o->labels = true;
+    o->accept = accept;
+}
+
+void
+cli_out_init(CliOut *o)
+{
+    cli_out_init_only(o, CLI_OUT_ALL);
 }
 
 int
 cli_out_opt(CliOut *o, const char *cmd, char **argv, int argc, int *i)
 {
     const char *v;
-    if (cli_opt(argv, argc, i, "--window", &v)) {
+    unsigned a = o->accept;
+    if ((a & CLI_OUT_WINDOW) && cli_opt(argv, argc, i, "--window", &v)) {
         o->window = v ? v : "";
-    } else if (cli_opt(argv, argc, i, "--repeat", &v)) {
+    } else if ((a & CLI_OUT_REPEAT) && cli_opt(argv, argc, i, "--repeat", &v)) {
         o->repeat = v ? v : "";
-    } else if (cli_opt(argv, argc, i, "-o", &v) || cli_opt(argv, argc, i, "--output", &v)) {
+    } else if ((a & CLI_OUT_FILE)
+               && (cli_opt(argv, argc, i, "-o", &v) || cli_opt(argv, argc, i, "--output", &v))) {
         if (!v) {
             cli_usage(cmd, "-o needs a file name (or - for the terminal)");
             return -CLI_USAGE;
         }
         o->out = v;
-    } else if (cli_flag(argv, i, "--json")) {
+    } else if ((a & CLI_OUT_JSON) && cli_flag(argv, i, "--json")) {
         o->json = true;
-    } else if (cli_flag(argv, i, "--no-labels")) {
+    } else if ((a & CLI_OUT_LABELS) && cli_flag(argv, i, "--no-labels")) {
         o->labels = false;
     } else {
         return 0;

@@ -55,26 +55,20 @@ CLI_COMMAND(calc, "image algebra: 'b = a + sobel(a)' over named images")
 {
     CliImgIn opt;
     memset(&opt, 0, sizeof opt);
-    const char *expr = NULL, *out = NULL, *window_s = NULL, *repeat_s = NULL, *v;
+    const char *expr = NULL;
     const char *paths[CALC_CLI_MAX_IN];
     char names[CALC_CLI_MAX_IN][CALC_NAME_MAX + 1];
-    int n_in = 0;
-    bool json = false;
+    int n_in = 0, oc;
+    CliOut oo;
+    cli_out_init_only(&oo, CLI_OUT_FILE | CLI_OUT_WINDOW | CLI_OUT_REPEAT | CLI_OUT_JSON);
     for (int i = 1; i < argc; i++) {
         if (cli_is_help(argv[i])) {
             calc_help();
             return CLI_OK;
-        } else if (cli_opt(argv, argc, &i, "-o", &v) || cli_opt(argv, argc, &i, "--output", &v)) {
-            out = v;
-            if (!v) {
-                return cli_usage("calc", "-o needs a file name (or - for the terminal)");
+        } else if ((oc = cli_out_opt(&oo, "calc", argv, argc, &i)) != 0) {
+            if (oc < 0) {
+                return -oc;
             }
-        } else if (cli_opt(argv, argc, &i, "--window", &v)) {
-            window_s = v ? v : "";
-        } else if (cli_opt(argv, argc, &i, "--repeat", &v)) {
-            repeat_s = v ? v : "";
-        } else if (cli_flag(argv, &i, "--json")) {
-            json = true;
         } else if (cli_img_opt(&opt, argv, argc, &i)) {
             continue;
         } else if (argv[i][0] == '-' && argv[i][1] && !expr) {
@@ -106,6 +100,8 @@ CLI_COMMAND(calc, "image algebra: 'b = a + sobel(a)' over named images")
             paths[n_in++] = eq + 1;
         }
     }
+    const char *out = oo.out, *window_s = oo.window, *repeat_s = oo.repeat;
+    bool json = oo.json;
     if (!expr) {
         return cli_usage("calc", "no expression given (e.g. 'b = a + sobel(a)' a=IN)");
     }
@@ -120,8 +116,7 @@ CLI_COMMAND(calc, "image algebra: 'b = a + sobel(a)' over named images")
         return cli_usage("calc", "--window '%s' is not LO:HI with LO < HI", window_s);
     }
     long repeat = 1;
-    if (repeat_s && (!cli_parse_long(repeat_s, &repeat) || repeat < 1
-                     || repeat > CALC_CLI_MAX_REPEAT)) {
+    if (!cli_parse_long(repeat_s, &repeat) || repeat < 1 || repeat > CALC_CLI_MAX_REPEAT) {
         return cli_usage("calc", "--repeat '%s' is not a count from 1 to %d", repeat_s,
                          CALC_CLI_MAX_REPEAT);
     }

@@ -11,7 +11,8 @@
 static void
 cut_help(void)
 {
-    printf("usage: anamica cutout FILE --level L (--plane X,Y,Z,NX,NY,NZ | --box X0:X1,Y0:Y1,Z0:Z1)\n"
+    printf("usage: anamica cutout FILE --level L "
+           "(--plane X,Y,Z,NX,NY,NZ | --box X0:X1,Y0:Y1,Z0:Z1)\n"
            "                      [--template] [--az A --el E --size WxH] [--window LO:HI]\n"
            "                      [--spacing MM] [--threads N] -o OUT\n\n"
            "The isosurface {value = L} (the template, e.g. the skin) with the part in\n"

@@ -32,9 +32,11 @@ CLI_COMMAND(hist, "histogram of a 2-D image or a rectangle of it, as numbers or 
 {
     CliImgIn in;
     memset(&in, 0, sizeof in);
-    const char *bins_s = "64", *range_s = NULL, *rect_s = NULL, *out = NULL, *size_s = "480x320";
-    const char *v;
-    bool json = false, ylog = false;
+    const char *bins_s = "64", *range_s = NULL, *rect_s = NULL, *size_s = "480x320", *v;
+    bool ylog = false;
+    CliOut oo;
+    cli_out_init_only(&oo, CLI_OUT_FILE | CLI_OUT_JSON);
+    int oc;
     for (int i = 1; i < argc; i++) {
         if (cli_is_help(argv[i])) {
             hist_help();
@@ -47,13 +49,10 @@ CLI_COMMAND(hist, "histogram of a 2-D image or a rectangle of it, as numbers or 
             rect_s = v ? v : "";
         } else if (cli_opt(argv, argc, &i, "--plot-size", &v)) {
             size_s = v ? v : "";
-        } else if (cli_opt(argv, argc, &i, "-o", &v) || cli_opt(argv, argc, &i, "--output", &v)) {
-            if (!v) {
-                return cli_usage("hist", "-o needs a file name (or - for the terminal)");
+        } else if ((oc = cli_out_opt(&oo, "hist", argv, argc, &i)) != 0) {
+            if (oc < 0) {
+                return -oc;
             }
-            out = v;
-        } else if (cli_flag(argv, &i, "--json")) {
-            json = true;
         } else if (cli_flag(argv, &i, "--log")) {
             ylog = true;
         } else if (cli_img_opt(&in, argv, argc, &i)) {
@@ -64,6 +63,8 @@ CLI_COMMAND(hist, "histogram of a 2-D image or a rectangle of it, as numbers or 
             in.in.paths[in.in.n_paths++] = argv[i];
         }
     }
+    const char *out = oo.out;
+    bool json = oo.json;
     long bins;
     double lo = NAN, hi = NAN;
     int r[4], pw, ph;

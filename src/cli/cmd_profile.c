@@ -59,8 +59,10 @@ CLI_COMMAND(profile, "intensity profile along a line on a 2-D image, as numbers 
 {
     CliImgIn in;
     memset(&in, 0, sizeof in);
-    const char *from_s = NULL, *to_s = NULL, *n_s = "0", *out = NULL, *size_s = "480x320", *v;
-    bool json = false;
+    const char *from_s = NULL, *to_s = NULL, *n_s = "0", *size_s = "480x320", *v;
+    CliOut oo;
+    cli_out_init_only(&oo, CLI_OUT_FILE | CLI_OUT_JSON);
+    int oc;
     for (int i = 1; i < argc; i++) {
         if (cli_is_help(argv[i])) {
             profile_help();
@@ -73,13 +75,10 @@ CLI_COMMAND(profile, "intensity profile along a line on a 2-D image, as numbers 
             n_s = v ? v : "";
         } else if (cli_opt(argv, argc, &i, "--plot-size", &v)) {
             size_s = v ? v : "";
-        } else if (cli_opt(argv, argc, &i, "-o", &v) || cli_opt(argv, argc, &i, "--output", &v)) {
-            if (!v) {
-                return cli_usage("profile", "-o needs a file name (or - for the terminal)");
+        } else if ((oc = cli_out_opt(&oo, "profile", argv, argc, &i)) != 0) {
+            if (oc < 0) {
+                return -oc;
             }
-            out = v;
-        } else if (cli_flag(argv, &i, "--json")) {
-            json = true;
         } else if (cli_img_opt(&in, argv, argc, &i)) {
             continue;
         } else if (argv[i][0] == '-' && argv[i][1]) {
@@ -88,6 +87,8 @@ CLI_COMMAND(profile, "intensity profile along a line on a 2-D image, as numbers 
             in.in.paths[in.in.n_paths++] = argv[i];
         }
     }
+    const char *out = oo.out;
+    bool json = oo.json;
     double x0, y0, x1, y1;
     long n;
     int pw, ph;

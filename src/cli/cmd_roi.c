@@ -36,9 +36,12 @@ CLI_COMMAND(roi, "keep the pixels inside (or outside) a rectangle, polygon, circ
 {
     CliImgIn in;
     memset(&in, 0, sizeof in);
-    const char *spec = NULL, *out = NULL, *window_s = NULL, *v;
+    const char *spec = NULL, *v;
     RoiKind kind = ROI_KIND_COUNT;
-    bool outside = false, crop = false, json = false;
+    bool outside = false, crop = false;
+    CliOut oo;
+    cli_out_init_only(&oo, CLI_OUT_FILE | CLI_OUT_WINDOW | CLI_OUT_JSON);
+    int oc;
     static const char *const opts[ROI_KIND_COUNT] = { "--rect", "--poly", "--circle",
                                                       "--bspline" };
     for (int i = 1; i < argc; i++) {
@@ -60,19 +63,14 @@ CLI_COMMAND(roi, "keep the pixels inside (or outside) a rectangle, polygon, circ
         }
         if (got) {
             continue;
-        } else if (cli_opt(argv, argc, &i, "-o", &v) || cli_opt(argv, argc, &i, "--output", &v)) {
-            out = v;
-            if (!v) {
-                return cli_usage("roi", "-o needs a file name (or - for the terminal)");
+        } else if ((oc = cli_out_opt(&oo, "roi", argv, argc, &i)) != 0) {
+            if (oc < 0) {
+                return -oc;
             }
-        } else if (cli_opt(argv, argc, &i, "--window", &v)) {
-            window_s = v ? v : "";
         } else if (cli_flag(argv, &i, "--outside")) {
             outside = true;
         } else if (cli_flag(argv, &i, "--crop")) {
             crop = true;
-        } else if (cli_flag(argv, &i, "--json")) {
-            json = true;
         } else if (cli_img_opt(&in, argv, argc, &i)) {
             continue;
         } else if (argv[i][0] == '-' && argv[i][1]) {
@@ -81,6 +79,8 @@ CLI_COMMAND(roi, "keep the pixels inside (or outside) a rectangle, polygon, circ
             in.in.paths[in.in.n_paths++] = argv[i];
         }
     }
+    const char *out = oo.out, *window_s = oo.window;
+    bool json = oo.json;
     if (in.in.n_paths == 0) {
         return cli_usage("roi", "no IN given");
     }

@@ -22,25 +22,20 @@ CLI_COMMAND(rotate, "turn a 2-D image by multiples of 90 degrees")
 {
     CliImgIn in;
     memset(&in, 0, sizeof in);
-    const char *k_s = NULL, *window_s = NULL, *out = NULL, *v;
-    bool json = false, labels = true;
+    const char *k_s = NULL, *v;
+    CliOut oo;
+    cli_out_init_only(&oo, CLI_OUT_FILE | CLI_OUT_WINDOW | CLI_OUT_JSON | CLI_OUT_LABELS);
+    int oc;
     for (int i = 1; i < argc; i++) {
         if (cli_is_help(argv[i])) {
             rotate_help();
             return CLI_OK;
         } else if (cli_opt(argv, argc, &i, "--quarter-turns", &v)) {
             k_s = v ? v : "";
-        } else if (cli_opt(argv, argc, &i, "--window", &v)) {
-            window_s = v ? v : "";
-        } else if (cli_opt(argv, argc, &i, "-o", &v) || cli_opt(argv, argc, &i, "--output", &v)) {
-            if (!v) {
-                return cli_usage("rotate", "-o needs a file name (or - for the terminal)");
+        } else if ((oc = cli_out_opt(&oo, "rotate", argv, argc, &i)) != 0) {
+            if (oc < 0) {
+                return -oc;
             }
-            out = v;
-        } else if (cli_flag(argv, &i, "--json")) {
-            json = true;
-        } else if (cli_flag(argv, &i, "--no-labels")) {
-            labels = false;
         } else if (cli_img_opt(&in, argv, argc, &i)) {
             continue;
         } else if (argv[i][0] == '-' && argv[i][1] && !(argv[i][1] >= '0' && argv[i][1] <= '9')) {
@@ -49,6 +44,8 @@ CLI_COMMAND(rotate, "turn a 2-D image by multiples of 90 degrees")
             in.in.paths[in.in.n_paths++] = argv[i];
         }
     }
+    const char *out = oo.out, *window_s = oo.window;
+    bool json = oo.json, labels = oo.labels;
     long k = 0;
     if (in.in.n_paths == 0) {
         return cli_usage("rotate", "no input image given");

@@ -51,9 +51,11 @@ CLI_COMMAND(slice, "an orthogonal slice (axial, coronal, sagittal) as PNG or six
 {
     CliInput in;
     memset(&in, 0, sizeof in);
-    const char *axis_s = "axial", *index_s = NULL, *window_s = NULL, *out = NULL;
-    const char *zoom_s = NULL, *v;
-    bool json = false, labels = true, native = false;
+    const char *axis_s = "axial", *index_s = NULL, *zoom_s = NULL, *v;
+    bool native = false;
+    CliOut oo;
+    cli_out_init_only(&oo, CLI_OUT_FILE | CLI_OUT_WINDOW | CLI_OUT_JSON | CLI_OUT_LABELS);
+    int oc;
     OsliceConv conv = OSLICE_RADIOLOGICAL;
     for (int i = 1; i < argc; i++) {
         if (cli_is_help(argv[i])) {
@@ -63,19 +65,12 @@ CLI_COMMAND(slice, "an orthogonal slice (axial, coronal, sagittal) as PNG or six
             axis_s = v;
         } else if (cli_opt(argv, argc, &i, "--index", &v)) {
             index_s = v ? v : "";
-        } else if (cli_opt(argv, argc, &i, "--window", &v)) {
-            window_s = v ? v : "";
         } else if (cli_opt(argv, argc, &i, "--zoom", &v)) {
             zoom_s = v ? v : "";
-        } else if (cli_opt(argv, argc, &i, "-o", &v) || cli_opt(argv, argc, &i, "--output", &v)) {
-            out = v;
-            if (!v) {
-                return cli_usage("slice", "-o needs a file name (or - for the terminal)");
+        } else if ((oc = cli_out_opt(&oo, "slice", argv, argc, &i)) != 0) {
+            if (oc < 0) {
+                return -oc;
             }
-        } else if (cli_flag(argv, &i, "--json")) {
-            json = true;
-        } else if (cli_flag(argv, &i, "--no-labels")) {
-            labels = false;
         } else if (cli_flag(argv, &i, "--native")) {
             native = true;
         } else if (cli_flag(argv, &i, "--neurological")) {
@@ -90,6 +85,8 @@ CLI_COMMAND(slice, "an orthogonal slice (axial, coronal, sagittal) as PNG or six
             in.paths[in.n_paths++] = argv[i];
         }
     }
+    const char *out = oo.out, *window_s = oo.window;
+    bool json = oo.json, labels = oo.labels;
     if (in.n_paths == 0) {
         return cli_usage("slice", "no FILE given");
     }

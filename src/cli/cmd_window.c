@@ -27,23 +27,23 @@ CLI_COMMAND(window, "keep the pixels inside (or outside) an intensity window, no
 {
     CliImgIn in;
     memset(&in, 0, sizeof in);
-    const char *range_s = NULL, *out = NULL, *v;
-    bool outside = false, json = false;
+    const char *range_s = NULL, *v;
+    bool outside = false;
+    CliOut oo;
+    cli_out_init_only(&oo, CLI_OUT_FILE | CLI_OUT_JSON);
+    int oc;
     for (int i = 1; i < argc; i++) {
         if (cli_is_help(argv[i])) {
             window_help();
             return CLI_OK;
         } else if (cli_opt(argv, argc, &i, "--range", &v)) {
             range_s = v ? v : "";
-        } else if (cli_opt(argv, argc, &i, "-o", &v) || cli_opt(argv, argc, &i, "--output", &v)) {
-            out = v;
-            if (!v) {
-                return cli_usage("window", "-o needs a file name (or - for the terminal)");
+        } else if ((oc = cli_out_opt(&oo, "window", argv, argc, &i)) != 0) {
+            if (oc < 0) {
+                return -oc;
             }
         } else if (cli_flag(argv, &i, "--outside")) {
             outside = true;
-        } else if (cli_flag(argv, &i, "--json")) {
-            json = true;
         } else if (cli_img_opt(&in, argv, argc, &i)) {
             continue;
         } else if (argv[i][0] == '-' && argv[i][1]) {
@@ -52,6 +52,8 @@ CLI_COMMAND(window, "keep the pixels inside (or outside) an intensity window, no
             in.in.paths[in.in.n_paths++] = argv[i];
         }
     }
+    const char *out = oo.out;
+    bool json = oo.json;
     if (in.in.n_paths == 0) {
         return cli_usage("window", "no IN given");
     }

@@ -9,7 +9,8 @@
  * Shapes of 2 or 3 axes (leading axes of size 1 are dropped).  C order: the
  * last axis varies fastest, so x = shape[-1], y = shape[-2], z = shape[-3]
  * (an array indexed [z][y][x]); a fortran_order array is transposed on
- * read so that it too shows as numpy shows it (x = the last axis).  NumPy keeps no geometry: the volume gets the convention of
+ * read so that it too shows as numpy shows it (x = the last axis).
+ * NumPy keeps no geometry: the volume gets the convention of
  * 2-D files (img2d.h): ijk_to_ras = diag(-1, -1, 1), 1 mm, VOL_XFORM_NONE, so
  * the default axial view shows each [y][x] plane as stored, row 0 at the top.
  * .npz: the zip is parsed here (ZIP64 end record and extra fields included);

@@ -113,7 +113,8 @@ static const MenuOpField f_section_curve[] = {
     NUM("depth", 0, 1000, false, NULL, "mm swept across the slice (empty: the whole volume)"),
 };
 static const MenuOpField f_cutout[] = {
-    NUM("level", -HUGE_MM, HUGE_MM, false, NULL, "the skin's iso value (empty: from the histogram)"),
+    NUM("level", -HUGE_MM, HUGE_MM, false, NULL,
+        "the skin's iso value (empty: from the histogram)"),
     TXT("normal", "0,1,0", "NX,NY,NZ: what lies in front of the plane through the crosshair goes"),
 };
 static const MenuOpField f_render_cut[] = {

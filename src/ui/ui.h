@@ -21,7 +21,9 @@
 
 typedef enum { UI_GFX_NONE, UI_GFX_CELLS, UI_GFX_SIXEL, UI_GFX_COUNT } UiGfx;
 
-typedef enum { UIW_SLICE, UIW_IMAGE, UIW_PLOT, UIW_JOBS, UIW_HELP, UIW_SURFACE, UIW_RENDER, UIW_COUNT } UiWinKind;
+typedef enum {
+    UIW_SLICE, UIW_IMAGE, UIW_PLOT, UIW_JOBS, UIW_HELP, UIW_SURFACE, UIW_RENDER, UIW_COUNT
+} UiWinKind;
 
 typedef struct UiWin {
     UiWinKind kind;

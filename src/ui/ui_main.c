@@ -520,8 +520,8 @@ ui_key(Ui *ui, int ch)
             if (k != KEYC_NONE) {
                 key_to_name(k, kn, sizeof kn);
             }
-            snprintf(ui->status, sizeof ui->status, "key %s (%d) does nothing here: ? lists the keys",
-                     kn, ch);
+            snprintf(ui->status, sizeof ui->status,
+                     "key %s (%d) does nothing here: ? lists the keys", kn, ch);
         }
         if (ch >= '1' && ch <= '9') {
             int n = 0;
@@ -703,7 +703,8 @@ ui_run(const UiOpts *o)
             }
         }
         /* the keyboard and the scheduler's wake pipe, together */
-        struct pollfd pf[2] = { { STDIN_FILENO, POLLIN, 0 }, { sched_wake_fd(ui->sched), POLLIN, 0 } };
+        struct pollfd pf[2] = { { STDIN_FILENO, POLLIN, 0 },
+                                { sched_wake_fd(ui->sched), POLLIN, 0 } };
         bool busy = counts[JOB_RUNNING] + counts[JOB_QUEUED] > 0;
         poll(pf, 2, busy ? 200 : 1000);
         if (pf[1].revents & POLLIN) {

@@ -292,7 +292,8 @@ ui_form(Ui *ui, const MenuForm *f, UiArgs *args)
             }
             if (fl->kind == MENU_FIELD_NUMBER) {
                 /* slider: the position of the value in its range */
-                double x = atof(val[i]), t = fl->max > fl->min ? (x - fl->min) / (fl->max - fl->min) : 0;
+                double x = atof(val[i]);
+                double t = fl->max > fl->min ? (x - fl->min) / (fl->max - fl->min) : 0;
                 int sl = 16, p = (int)(t * sl + 0.5);
                 p = p < 0 ? 0 : (p > sl ? sl : p);
                 mvwprintw(win, 1 + i, 21, "%-12.12s [%.*s|%.*s]", val[i][0] ? val[i] : "-", p,
@@ -345,7 +346,8 @@ ui_form(Ui *ui, const MenuForm *f, UiArgs *args)
             while (c < cf->n_choices && strcmp(cf->choices[c], val[cur]) != 0) {
                 c++;
             }
-            c = (c + (kc == KEYC_LEFT ? cf->n_choices - 1 : 1)) % (cf->n_choices ? cf->n_choices : 1);
+            c = (c + (kc == KEYC_LEFT ? cf->n_choices - 1 : 1))
+                % (cf->n_choices ? cf->n_choices : 1);
             snprintf(val[cur], sizeof val[cur], "%s", cf->n_choices ? cf->choices[c] : "");
         } else if (kc == KEYC_BACKSPACE && len > 0 && cf->kind != MENU_FIELD_CHOICE) {
             val[cur][len - 1] = '\0';

@@ -379,7 +379,8 @@ ui_jobs_collect(Ui *ui)
             }
         } else if (st == JOB_CANCELLED && vren && !ui_vren_win_of_job(ui, job_id(j))) {
             /* cancelled for a newer view of its window: nothing to say */
-        } else if (st == JOB_DONE && strncmp(job_name(j), UI_ISO_PREFIX, strlen(UI_ISO_PREFIX)) == 0) {
+        } else if (st == JOB_DONE
+                   && strncmp(job_name(j), UI_ISO_PREFIX, strlen(UI_ISO_PREFIX)) == 0) {
             UiIsoResult *ir = job_take_result(j);
             if (ir) {
                 ui_iso_collect(ui, j, ir);
@@ -660,7 +661,8 @@ ui_op_compare(Ui *ui)
     Roi *roi[2] = { NULL, NULL };
     int rc = ERR_OK;
     for (int s = 0; s < 2 && !rc; s++) {
-        const double *p0 = ui->picks[ui->n_picks - 4 + 2 * s], *p1 = ui->picks[ui->n_picks - 3 + 2 * s];
+        const double *p0 = ui->picks[ui->n_picks - 4 + 2 * s];
+        const double *p1 = ui->picks[ui->n_picks - 3 + 2 * s];
         double v[4] = { fmin(p0[0], p1[0]), fmin(p0[1], p1[1]), fmax(p0[0], p1[0]),
                         fmax(p0[1], p1[1]) };
         size_t cnt;
@@ -1387,8 +1389,8 @@ ui_op_profile(Ui *ui, const UiArgs *a)
     } else {
         char t[80];
         snprintf(t, sizeof t, "%d profile %.0f,%.0f-%.0f,%.0f", ++ui->n_results, x0, y0, x1, y1);
-        ui_plot_window(ui, t, pr.t, pr.v, pr.n, PLOT_LINES, pr.mm ? "distance (mm)" : "distance (px)",
-                       "value");
+        ui_plot_window(ui, t, pr.t, pr.v, pr.n, PLOT_LINES,
+                       pr.mm ? "distance (mm)" : "distance (px)", "value");
         char src[160];
         ui_source(ui, w, src, sizeof src);
         ui_journal(ui, "anamica profile %s --from %g,%g --to %g,%g -o profile%d.png", src, x0, y0,
@@ -1412,7 +1414,8 @@ ui_op_hist(Ui *ui, const UiArgs *a)
     const char *rect = ui_arg(a, "rect", NULL);
     Roi *roi = NULL;
     size_t cnt;
-    if (rect && (roi_parse(&roi, ROI_RECT, rect, &e) || roi_mask(&mask, &cnt, roi, im->w, im->h, &e))) {
+    if (rect && (roi_parse(&roi, ROI_RECT, rect, &e)
+                 || roi_mask(&mask, &cnt, roi, im->w, im->h, &e))) {
         ui_say(ui, "%s", e.msg);
         roi_free(roi);
         img_free(im);
@@ -1661,7 +1664,8 @@ ui_op_run(Ui *ui, int op, UiArgs *args)
     } else if (strcmp(name, "move") == 0) {
         const char *d = ui_arg(args, "dir", "right");
         int s = strcmp(ui_arg(args, "big", "no"), "yes") == 0 ? 10 : 1;
-        int dx = d[0] == 'l' ? -s : d[0] == 'r' ? s : 0, dy = d[0] == 'u' ? -s : d[0] == 'd' ? s : 0;
+        int dx = d[0] == 'l' ? -s : d[0] == 'r' ? s : 0;
+        int dy = d[0] == 'u' ? -s : d[0] == 'd' ? s : 0;
         if (w && w->kind == UIW_SLICE) {
             ui_cross_move(ui, w, dx, dy, 0);
         } else if (w && w->kind == UIW_IMAGE && w->img) {

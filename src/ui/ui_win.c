@@ -52,7 +52,8 @@ ui_win_close(Ui *ui, int idx)
         free(ui->wins[idx]->mesh);
     }
     free(ui->wins[idx]);
-    memmove(ui->wins + idx, ui->wins + idx + 1, (size_t)(ui->n_wins - idx - 1) * sizeof ui->wins[0]);
+    memmove(ui->wins + idx, ui->wins + idx + 1,
+            (size_t)(ui->n_wins - idx - 1) * sizeof ui->wins[0]);
     ui->n_wins--;
     if (ui->focus >= ui->n_wins) {
         ui->focus = ui->n_wins - 1;

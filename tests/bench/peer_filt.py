@@ -52,8 +52,9 @@ def main(outdir, names):
             R = cv2.BORDER_REPLICATE
             ops = {
                 "gauss1.5": lambda: cv2.GaussianBlur(a, (13, 13), 1.5, borderType=R),
-                "sobel-mag": lambda: cv2.magnitude(cv2.Sobel(a, cv2.CV_32F, 1, 0, ksize=3, borderType=R),
-                                                   cv2.Sobel(a, cv2.CV_32F, 0, 1, ksize=3, borderType=R)),
+                "sobel-mag": lambda: cv2.magnitude(
+                    cv2.Sobel(a, cv2.CV_32F, 1, 0, ksize=3, borderType=R),
+                    cv2.Sobel(a, cv2.CV_32F, 0, 1, ksize=3, borderType=R)),
                 "laplace": lambda: cv2.Laplacian(a, cv2.CV_32F, ksize=1, borderType=R),
                 "equalize": lambda: cv2.equalizeHist(a8),
                 "zoom1024": lambda: cv2.resize(a, (1024, 1024), interpolation=cv2.INTER_LINEAR),
@@ -68,7 +69,8 @@ def main(outdir, names):
             import scipy.ndimage as nd
             ops = {
                 "gauss1.5": lambda: nd.gaussian_filter(a, 1.5, mode="nearest", truncate=4.0),
-                "sobel-mag": lambda: np.hypot(nd.sobel(a, 1, mode="nearest"), nd.sobel(a, 0, mode="nearest")),
+                "sobel-mag": lambda: np.hypot(nd.sobel(a, 1, mode="nearest"),
+                                              nd.sobel(a, 0, mode="nearest")),
                 "laplace": lambda: nd.laplace(a, mode="nearest"),
                 "zoom1024": lambda: nd.zoom(a, (1024 / a.shape[0], 1024 / a.shape[1]), order=1,
                                             mode="nearest", grid_mode=True),
@@ -79,7 +81,8 @@ def main(outdir, names):
             print("all scipy - skipped: %s" % e)
         try:
             from skimage import exposure
-            print("equalize skimage %s 1 %.4f" % (name, med(lambda: exposure.equalize_hist(a, nbins=4096), 9)))
+            print("equalize skimage %s 1 %.4f"
+                  % (name, med(lambda: exposure.equalize_hist(a, nbins=4096), 9)))
         except ImportError as e:
             print("equalize skimage - skipped: %s" % e)
 

@@ -28,13 +28,17 @@ def main(args):
             img = nib.load(path)
             a = np.asarray(img.dataobj, dtype=np.float32)
             # the same work as anamica: the slice in display order, as a new array
-            print("slice-axial nibabel %s %.4f" % (path, med(lambda: np.ascontiguousarray(a[::-1, ::-1, a.shape[2] // 2].T))))
-            print("slice-coronal nibabel %s %.4f" % (path, med(lambda: np.ascontiguousarray(a[::-1, a.shape[1] // 2, ::-1].T))))
-            print("slice-sagittal nibabel %s %.4f" % (path, med(lambda: np.ascontiguousarray(a[a.shape[0] // 2, ::-1, ::-1].T))))
+            print("slice-axial nibabel %s %.4f"
+                  % (path, med(lambda: np.ascontiguousarray(a[::-1, ::-1, a.shape[2] // 2].T))))
+            print("slice-coronal nibabel %s %.4f"
+                  % (path, med(lambda: np.ascontiguousarray(a[::-1, a.shape[1] // 2, ::-1].T))))
+            print("slice-sagittal nibabel %s %.4f"
+                  % (path, med(lambda: np.ascontiguousarray(a[a.shape[0] // 2, ::-1, ::-1].T))))
             sl = np.clip(a[:, :, 90].T * (255.0 / 200.0), 0, 255).astype(np.uint8)
             try:
                 import cv2
-                print("png-write opencv %s %.3f" % (path, med(lambda: cv2.imwrite("build/bench-peer.png", sl))))
+                print("png-write opencv %s %.3f"
+                      % (path, med(lambda: cv2.imwrite("build/bench-peer.png", sl))))
             except ImportError as e:
                 print("png-write opencv - skipped: %s" % e)
         else:

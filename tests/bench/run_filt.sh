@@ -8,7 +8,8 @@ IMG=samples/CT-MONO2-16-ankle.dcm
 "$B/bench_filt" "$B" $IMG > "$B/bench-filt.txt" || { echo "bench_filt failed"; exit 0; }
 PY=/usr/bin/python3
 if [ -x "$PY" ]; then
-    "$PY" tests/bench/peer_filt.py "$B" syn512 CT-MONO2-16-ankle > "$B/bench-filt-peer.txt" 2>/dev/null \
+    "$PY" tests/bench/peer_filt.py "$B" syn512 CT-MONO2-16-ankle \
+        > "$B/bench-filt-peer.txt" 2>/dev/null \
         || echo "filt peers skipped: peer_filt.py failed" > "$B/bench-filt-peer.txt"
 else
     echo "filt peers skipped: /usr/bin/python3 not found" > "$B/bench-filt-peer.txt"

@@ -41,7 +41,8 @@ awk '
                         p "=" sprintf("%.2f", peer[in_, t, p]), ms[in_, t] / peer[in_, t, p]
                 }
             }
-            printf "%-16s %-28s %7s %12.2f %22s %7s  (%.0f Mcells/s, %.1f Mtriangles/s, %d triangles)\n",
+            printf "%-16s %-28s %7s %12.2f %22s %7s  " \
+                "(%.0f Mcells/s, %.1f Mtriangles/s, %d triangles)\n",
                 "iso-rate", in_, t, ms[in_, t], "-", "-", cells[in_] / ms[in_, t] / 1e3,
                 tri[in_, t] / ms[in_, t] / 1e3, tri[in_, t]
         }
@@ -49,5 +50,7 @@ awk '
         for (i = 1; i <= ns; i++) print "  (peer" skipped[i] ")"
     }' "$out"
 unset MALLOC_TRIM_THRESHOLD_ MALLOC_MMAP_THRESHOLD_
-"$B/bench_iso" "$B/iso-ch2.nii" 40 1 "$REPS" | awk '{ printf "%-16s %-28s %7s %12.2f %22s %7s  (default malloc: fresh pages every run)\n", "iso-fresh-pages", "ch2@40", $3, $4, "-", "-" }'
+"$B/bench_iso" "$B/iso-ch2.nii" 40 1 "$REPS" | awk '{
+    printf "%-16s %-28s %7s %12.2f %22s %7s  (default malloc: fresh pages every run)\n",
+        "iso-fresh-pages", "ch2@40", $3, $4, "-", "-" }'
 exit 0

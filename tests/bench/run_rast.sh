@@ -6,7 +6,8 @@
 B=${1:-build}
 PY=/usr/bin/python3
 MESH="$B/bench_rast.ply"
-"$B/bench_rast" --ply "$MESH" --png "$B/bench_rast.png" --threads 1,2 > "$B/bench-rast.txt" || exit 0
+"$B/bench_rast" --ply "$MESH" --png "$B/bench_rast.png" --threads 1,2 \
+    > "$B/bench-rast.txt" || exit 0
 MESH2="$B/bench_rast_ch2.ply"
 if [ -f samples/ch2.nii.gz ]; then
     # the real head: the skin isosurface of ch2 (1.28 M triangles)

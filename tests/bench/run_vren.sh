@@ -98,7 +98,8 @@ awk '
                     }
                 }
                 if (bm != "") {
-                    printf "%-16s %-28s %7s %12.1f %22s %7.2f vtk_rmse=%s at step %s (anamica %s)\n",
+                    printf "%-16s %-28s %7s %12.1f %22s %7.2f " \
+                           "vtk_rmse=%s at step %s (anamica %s)\n",
                            f[1] "@eqerr", f[2], f[3], ms[k], "vtk=" bm, ms[k] / bm, br, bs,
                            armse[k]
                     # each VTK sample distance against the cheapest anamica step
@@ -114,7 +115,8 @@ awk '
                             }
                         }
                         if (am != "") {
-                            printf "%-16s %-28s %7s %12.1f %22s %7.2f rmse=%s at step %s, vtk_rmse=%s at step %s\n",
+                            printf "%-16s %-28s %7s %12.1f %22s %7.2f " \
+                                   "rmse=%s at step %s, vtk_rmse=%s at step %s\n",
                                    f[1] "@vtkstep" vs, f[2], f[3], am, "vtk=" vm, am / vm, ar, as,
                                    vr, vs
                         }
