@@ -693,6 +693,130 @@ fast_path_edges(void)
     vol_unref(vols[1]);
 }
 
+/* Random scenes, fast loops against the general one (sent there by a
+ * cut-away block that removes nothing; with and without the gradient
+ * cache): volumes of 2..14
+ * voxels a side with random values (smooth and noisy), a random rotated,
+ * anisotropic (sometimes mirrored) voxel-to-patient matrix, random views
+ * (perspective too), the three modes.  The same tolerance as above. */
+static void
+fast_path_random(void)
+{
+    Err e;
+    err_clear(&e);
+    unsigned long seed = 12345;
+    int worst = -1;
+    double worst_d = 0;
+    for (int it = 0; it < 120; it++) {
+        size_t dims[3];
+        for (int a = 0; a < 3; a++) {
+            seed = seed * 6364136223846793005UL + 1442695040888963407UL;
+            dims[a] = 2 + (size_t)((seed >> 33) % 13);
+        }
+        Vol *v = vol_new(VOL_F32, dims, "random", &e);
+        T_CHECK(v != NULL);
+        if (!v) {
+            return;
+        }
+        float *fv = v->data;
+        bool noisy = it % 3 == 0;
+        for (size_t i = 0; i < vol_count(v); i++) {
+            seed = seed * 6364136223846793005UL + 1442695040888963407UL;
+            double r = (double)(seed >> 11) / 9007199254740992.0;
+            size_t x = i % dims[0], y = i / dims[0] % dims[1], z = i / (dims[0] * dims[1]);
+            double sm = 0.5 + 0.5 * sin(0.7 * (double)x + 0.3) * cos(0.5 * (double)y) *
+                        sin(0.4 * (double)z + 1.0);
+            fv[i] = (float)(noisy ? r : sm);
+        }
+        /* rotation about a random axis, random spacings, sometimes a flip */
+        double ang[3];
+        for (int a = 0; a < 3; a++) {
+            seed = seed * 6364136223846793005UL + 1442695040888963407UL;
+            ang[a] = (double)(seed >> 11) / 9007199254740992.0 * 6.283;
+        }
+        double ca = cos(ang[0]), sa = sin(ang[0]), cb = cos(ang[1]), sb = sin(ang[1]);
+        double rot[3][3] = { { ca * cb, -sa, ca * sb }, { sa * cb, ca, sa * sb },
+                             { -sb, 0, cb } };
+        double sp[3] = { 0.6 + ang[2] / 6.283, 1.0, 1.7 - ang[2] / 9.0 };
+        Mat4 m;
+        mat4_identity(&m);
+        for (int r = 0; r < 3; r++) {
+            for (int k = 0; k < 3; k++) {
+                m.m[r][k] = rot[r][k] * sp[k] * (k == 2 && it % 4 == 1 ? -1 : 1);
+            }
+            m.m[r][3] = 10.0 * r - 7.0;
+        }
+        vol_geometry_set(v, &m, v->xform);
+        VrenBricks *bg = NULL, *bn = NULL;
+        T_EQ(vren_bricks_new(&bg, v, &e), ERR_OK);
+        T_EQ(vren_bricks_make(&bn, v, false, &e), ERR_OK);
+        VrenOpts o;
+        vren_opts_default(&o);
+        int mode = it % 3;
+        if (mode == 0) {
+            tf_surface(&o.tf, 0.5, 1.5, 1.0, T_WHITE);
+        } else if (mode == 1) {
+            T_EQ(tf_preset(&o.tf, "brain", false, 0, 1, &e), ERR_OK);
+        } else {
+            o.tf.mode = TF_MIP;
+            o.tf.lo = 0;
+            o.tf.hi = 1;
+        }
+        seed = seed * 6364136223846793005UL + 1442695040888963407UL;
+        o.view.az = (double)((seed >> 33) % 360) - 180;
+        o.view.el = (double)((seed >> 20) % 181) - 90;
+        o.view.perspective = it % 5 == 2;
+        o.view.w = 23 + it % 7;
+        o.view.h = 19 + it % 5;
+        o.step = it % 4 == 3 ? 0.37 : 0;
+        o.threads = 1;
+        Img *a = NULL, *b = NULL;
+        o.bricks = bg;
+        T_EQ(vren_render(&a, NULL, v, &o, NULL, &e), ERR_OK);
+        /* the general loop: a cut-away block far from every ray (it removes
+         * nothing) sends the rays there, in every mode */
+        VrenCut far;
+        static const double ax[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+        double ctr[3] = { 1e6, -1e6, 1e6 }, half[3] = { 1, 1, 1 };
+        T_EQ(vren_cut_box(&far, ctr, ax, half, &e), ERR_OK);
+        o.cuts = &far;
+        o.n_cuts = 1;
+        o.bricks = it % 2 ? bn : bg;
+        T_EQ(vren_render(&b, NULL, v, &o, NULL, &e), ERR_OK);
+        o.cuts = NULL;
+        o.n_cuts = 0;
+        bool ok = a && b;
+        double md = 0;
+        size_t n = ok ? (size_t)a->w * (size_t)a->h * (size_t)a->nc : 0;
+        for (size_t i = 0; ok && i < n; i++) {
+            bool na = isnan(a->data[i]), nb = isnan(b->data[i]);
+            if ((mode < 2 && (na || nb)) || na != nb) {
+                ok = false;
+            } else if (!na) {
+                double d = fabs((double)a->data[i] - (double)b->data[i]);
+                md = d > md ? d : md;
+            }
+        }
+        double tol = mode < 2 ? 1.0 : 1e-5;
+        T_CHECK(ok && md <= tol);
+        if (!ok || md > tol || md > worst_d) {
+            if (!ok || md > tol) {
+                printf("  vren: random scene %d (%zux%zux%zu, mode %d): max diff %g%s\n", it,
+                       dims[0], dims[1], dims[2], mode, md, ok ? "" : " (NaN pattern)");
+            }
+            worst_d = md > worst_d ? md : worst_d;
+            worst = it;
+        }
+        img_free(a);
+        img_free(b);
+        vren_bricks_free(bg);
+        vren_bricks_free(bn);
+        vol_unref(v);
+    }
+    printf("  vren: 120 random scenes, largest fast/general difference %.3g (scene %d)\n",
+           worst_d, worst);
+}
+
 void t_vren(void);
 void
 t_vren(void)
@@ -700,6 +824,7 @@ t_vren(void)
     T_RUN(tf_levoy);
     T_RUN(step_for_error);
     T_RUN(fast_path_edges);
+    T_RUN(fast_path_random);
     T_RUN(mip_sphere_analytic);
     T_RUN(slab_closed_form);
     T_RUN(shaded_const_no_nan);
