@@ -53,21 +53,25 @@ vf_splat(float x)
 static inline size_t
 vf_cell_f(const VCtx *c, const float p[3], float f[3], bool inner)
 {
-    int i0[3];
-    for (int a = 0; a < 3; a++) {
-        float q = p[a];
-        if (!inner) {
-            float hi = (float)(c->n[a] - 1);
-            q = q < 0 ? 0 : (q > hi ? hi : q);
-        }
-        int i = (int)q;
-        if (!inner) {
-            i = i > c->n[a] - 2 ? c->n[a] - 2 : i;
-        }
-        i0[a] = i;
-        f[a] = q - (float)i;
+    /* written out per axis: a loop over the axes kept the indices and
+     * fractions in memory (the compiler did not unroll it) */
+    float x = p[0], y = p[1], z = p[2];
+    if (!inner) {
+        float hx = (float)(c->n[0] - 1), hy = (float)(c->n[1] - 1), hz = (float)(c->n[2] - 1);
+        x = x < 0 ? 0 : (x > hx ? hx : x);
+        y = y < 0 ? 0 : (y > hy ? hy : y);
+        z = z < 0 ? 0 : (z > hz ? hz : z);
     }
-    return (size_t)i0[0] + (size_t)i0[1] * c->sy + (size_t)i0[2] * c->sz;
+    int ix = (int)x, iy = (int)y, iz = (int)z;
+    if (!inner) {
+        ix = ix > c->n[0] - 2 ? c->n[0] - 2 : ix;
+        iy = iy > c->n[1] - 2 ? c->n[1] - 2 : iy;
+        iz = iz > c->n[2] - 2 ? c->n[2] - 2 : iz;
+    }
+    f[0] = x - (float)ix;
+    f[1] = y - (float)iy;
+    f[2] = z - (float)iz;
+    return (size_t)ix + (size_t)iy * c->sy + (size_t)iz * c->sz;
 }
 
 /* Whether every sample of brick b (and its exit plane) lies in [bs, n - 2]
@@ -360,16 +364,30 @@ vf_composite(const VCtx *c, int mode, double px, double py, float *pix, float *d
             }
             size_t at;
             float fr[3];
-            for (double j = kk; j < tn; j += 1) {
-                /* each position from the ray's origin: the same whatever the
-                 * segments (skipping changes no sample) */
+            /* positions from the segment's first sample, in float (the
+             * segments are the bricks whether skipping or not) */
+            double t0s = kk * step;
+            float q[3] = { (float)(oi[0] + t0s * di[0]), (float)(oi[1] + t0s * di[1]),
+                           (float)(oi[2] + t0s * di[2]) };
+            float dq[3] = { (float)(di[0] * step), (float)(di[1] * step),
+                            (float)(di[2] * step) };
+            bool one = mode == TF_SURFACE && c->nq == 1;
+            float fq = c->fqa[0], fw = c->fqw[0];
+            for (double j = kk; j < tn; j += 1, q[0] += dq[0], q[1] += dq[1], q[2] += dq[2]) {
                 double t = j * step;
-                float q[3] = { (float)(oi[0] + t * di[0]), (float)(oi[1] + t * di[1]),
-                               (float)(oi[2] + t * di[2]) };
                 at = vf_cell_f(c, q, fr, inner);
                 v4f s = vf_record(c, at, fr);
                 float f = s[0];
-                float gl = sqrtf(s[1] * s[1] + s[2] * s[2] + s[3] * s[3]);
+                float g2 = s[1] * s[1] + s[2] * s[2] + s[3] * s[3];
+                if (one) {
+                    /* one isovalue: Levoy's opacity is 0 where |v - f| / r >=
+                     * |g|, tested squared, before any square root */
+                    float dw = fabsf(fq - f) * fw;
+                    if (dw * dw >= g2 && !(g2 == 0 && dw == 0)) {
+                        continue;
+                    }
+                }
+                float gl = sqrtf(g2);
                 float ig = 1 / gl;
                 const float *rgb = NULL;
                 float a = vf_classify(c, mode, f, gl, ig, &rgb);
