@@ -80,12 +80,10 @@ vf_cell_f(const VCtx *c, const float p[3], float f[3], bool inner)
 static inline bool
 vf_inner(const VCtx *c, const int b[3])
 {
-    for (int a = 0; a < 3; a++) {
-        if (b[a] == 0 || (b[a] + 1) * c->lv->bs > c->n[a] - 2) {
-            return false;
-        }
-    }
-    return true;
+    /* b in [1, inner_hi] on each axis: (b + 1) bs <= n - 2 */
+    return (unsigned)(b[0] - 1) < (unsigned)c->inner_hi[0] &&
+           (unsigned)(b[1] - 1) < (unsigned)c->inner_hi[1] &&
+           (unsigned)(b[2] - 1) < (unsigned)c->inner_hi[2];
 }
 
 /* Value and gradient (patient units per mm) at a cell: the trilinear
@@ -322,7 +320,7 @@ vf_ray(const VCtx *c, double px, double py, double d[3], double oi[3], double di
 }
 
 static inline void
-vf_composite(const VCtx *c, int mode, double px, double py, float *pix, float *dep)
+vf_composite(const VCtx *c, int mode, bool one, double px, double py, float *pix, float *dep)
 {
     const VrenOpts *o = c->o;
     double d[3], oi[3], di[3];
@@ -371,14 +369,14 @@ vf_composite(const VCtx *c, int mode, double px, double py, float *pix, float *d
                            (float)(oi[2] + t0s * di[2]) };
             float dq[3] = { (float)(di[0] * step), (float)(di[1] * step),
                             (float)(di[2] * step) };
-            bool one = mode == TF_SURFACE && c->nq == 1;
             float fq = c->fqa[0], fw = c->fqw[0];
-            for (double j = kk; j < tn; j += 1, q[0] += dq[0], q[1] += dq[1], q[2] += dq[2]) {
-                double t = j * step;
+            int ns = (int)(tn - kk);
+            for (int j = 0; j < ns; j++, q[0] += dq[0], q[1] += dq[1], q[2] += dq[2]) {
                 at = vf_cell_f(c, q, fr, inner);
                 v4f s = vf_record(c, at, fr);
                 float f = s[0];
-                float g2 = s[1] * s[1] + s[2] * s[2] + s[3] * s[3];
+                v4f s2 = s * s;
+                float g2 = s2[1] + s2[2] + s2[3];
                 if (one) {
                     /* one isovalue: Levoy's opacity is 0 where |v - f| / r >=
                      * |g|, tested squared, before any square root */
@@ -409,7 +407,7 @@ vf_composite(const VCtx *c, int mode, double px, double py, float *pix, float *d
                 acc[2] += w * col[2];
                 A += w;
                 if (A >= 0.5f && isnan(tdepth)) {
-                    tdepth = t;
+                    tdepth = (kk + j) * step;
                 }
                 if (A >= ert) {
                     goto done;
@@ -434,10 +432,12 @@ done:
 void
 vren_ray_composite(const VCtx *c, double px, double py, float *pix, float *dep)
 {
-    if (c->tf->mode == TF_SURFACE) {
-        vf_composite(c, TF_SURFACE, px, py, pix, dep);
+    if (c->tf->mode == TF_SURFACE && c->nq == 1) {
+        vf_composite(c, TF_SURFACE, true, px, py, pix, dep);
+    } else if (c->tf->mode == TF_SURFACE) {
+        vf_composite(c, TF_SURFACE, false, px, py, pix, dep);
     } else {
-        vf_composite(c, TF_TRANSPARENT, px, py, pix, dep);
+        vf_composite(c, TF_TRANSPARENT, false, px, py, pix, dep);
     }
 }
 
@@ -834,6 +834,11 @@ vren_fast_setup(VCtx *c, Err *e)
     c->fp = NULL;
     if (o->n_cuts > 0 || c->n[0] < 2 || c->n[1] < 2 || c->n[2] < 2) {
         return ERR_OK;
+    }
+    for (int a = 0; a < 3; a++) {
+        /* bricks 1 .. inner_hi[a] (so inner_hi[a] of them) need no clamping */
+        int hi = (c->n[a] - 2) / c->lv->bs - 1;
+        c->inner_hi[a] = hi > 0 ? hi : 0;
     }
     if (!c->cam.perspective) {
         /* orthographic rays: origin affine in (px, py), one direction */

@@ -78,6 +78,7 @@ typedef struct VCtx {
     float *fp;             /* NULL or the front map: per pixel, a lower bound of where
                             * the ray meets the first active brick (orthographic) */
     double pa[3][4];       /* orthographic: screen x, y and depth, affine in the index */
+    int inner_hi[3];       /* bricks 1 .. inner_hi on an axis need no clamping there */
     float qop[TF_TISSUES_MAX], qrgb[TF_TISSUES_MAX][3];  /* surface: the tissues of qa */
     float fqa[TF_TISSUES_MAX], fqw[TF_TISSUES_MAX];      /* their values, 1 / widths */
     float igref, igmax;    /* transparent: 1 / grad_ref, 1 / grad_max (0: none) */
