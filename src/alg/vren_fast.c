@@ -214,7 +214,7 @@ vf_shade(const VCtx *c, v4f s, float gl, float ig, const float v[3], const float
  * gradient ranges hold the face's values (the aprons), so rounding there
  * cannot hide a sample. */
 typedef struct VfWalk {
-    int b[3], s[3], last[3];
+    int b[3], s[3], last[3], end[3];  /* end: the grid's last brick in the walk's direction */
     long long bi, stride[3];
     double tmax[3], tdel[3];
 } VfWalk;
@@ -240,6 +240,7 @@ vf_walk_init(const VCtx *c, VfWalk *w, const double p[3], const double oi[3],
         w->tmax[a] = INFINITY;
         w->tdel[a] = INFINITY;
         w->s[a] = di[a] > 0 ? 1 : -1;
+        w->end[a] = di[a] > 0 ? w->last[a] : 0;
         if (di[a] > 0 && b < w->last[a]) {
             w->tmax[a] = ((double)(b + 1) * L->bs - oi[a]) * idi[a];
             w->tdel[a] = L->bs * idi[a];
@@ -268,7 +269,7 @@ vf_walk_next(const VCtx *c, VfWalk *w)
     }
     w->b[a] += w->s[a];
     w->bi += w->s[a] * w->stride[a];
-    if ((w->s[a] > 0 && w->b[a] >= w->last[a]) || (w->s[a] < 0 && w->b[a] <= 0)) {
+    if (w->b[a] == w->end[a]) {
         w->tmax[a] = INFINITY;   /* the grid's last brick on this axis */
     } else {
         w->tmax[a] += w->tdel[a];
@@ -445,7 +446,7 @@ vren_ray_composite(const VCtx *c, double px, double py, float *pix, float *dep)
 typedef struct VfSeg {
     double k0, k1;
     long long bi;
-    bool inner;
+    int b[3];
 } VfSeg;
 
 #define VF_SEGS 256
@@ -466,11 +467,12 @@ vf_mip_seg(const VCtx *c, const VfSeg *s, const double oi[3], const double di[3]
     float dp[3] = { (float)(di[0] * step), (float)(di[1] * step), (float)(di[2] * step) };
     float b = *best;
     double tb = *tbest;
+    bool inner = vf_inner(c, s->b);
     for (int j = 0; j < ns; j++) {
         float q[3] = { p0[0] + (float)j * dp[0], p0[1] + (float)j * dp[1],
                        p0[2] + (float)j * dp[2] };
         float fr[3];
-        size_t at = vf_cell_f(c, q, fr, s->inner);
+        size_t at = vf_cell_f(c, q, fr, inner);
         if (cmax && cmax[at] <= b && (cmax[at] < b || (s->k0 + j) * step >= tb)) {
             continue;
         }
@@ -531,7 +533,7 @@ vren_ray_mip(const VCtx *c, double px, double py, float *pix, float *dep)
                 s->k0 = kk;
                 s->k1 = tn;
                 s->bi = wk.bi;
-                s->inner = vf_inner(c, wk.b);
+                memcpy(s->b, wk.b, sizeof s->b);
                 top = top < 0 || bmx[s->bi] > bmx[seg[top].bi] ? ns : top;
                 ns++;
                 kk = tn;
@@ -554,7 +556,7 @@ vren_ray_mip(const VCtx *c, double px, double py, float *pix, float *dep)
             double te = vf_walk_exit(&wk);
             double tn = te < INFINITY ? vf_ceil(te * istep) : kend + 1;
             tn = tn < kend + 1 ? tn : kend + 1;
-            VfSeg s = { kk, tn, wk.bi, vf_inner(c, wk.b) };
+            VfSeg s = { kk, tn, wk.bi, { wk.b[0], wk.b[1], wk.b[2] } };
             float m = bmx[s.bi];
             if (tn > kk && (o->no_skip || m > best || (m == best && !(s.k0 * step >= tbest)))) {
                 vf_mip_seg(c, &s, oi, di, &best, &tbest);
