@@ -32,6 +32,8 @@ if ! command -v xvfb-run > /dev/null 2>&1 || [ ! -x "$PY" ]; then
     peer_ok=0
     echo "  (vtk peer skipped: xvfb-run or $PY missing)"
 fi
+PIN=""
+command -v taskset > /dev/null 2>&1 && PIN="taskset -c 0"
 shepp="$B/bench-shepp256.nii"
 if [ ! -f "$shepp" ]; then
     "$B/anamica" phantom shepp-logan --size 256 -o "$shepp" > /dev/null \
@@ -46,17 +48,23 @@ for spec in "ch2@512x512 $S/ch2.nii.gz skin brain vessels" \
     shift 2
     [ -f "$file" ] || { echo "  (vren bench: $file missing, skipped)"; continue; }
     for preset in "$@"; do
-        # the thread counts in one run, so each reference is rendered once
-        apng=""; vpng=""
-        if [ -n "$VREN_PNG" ]; then
-            apng="$VREN_PNG/anamica-${name%@*}-$preset.png"
-            vpng="$VREN_PNG/vtk-${name%@*}-$preset.png"
-        fi
-        "$B/bench_vren" "$file" "$name" "$preset" 1,2 "$REPS" 512 $apng >> "$out" || true
-        if [ $peer_ok = 1 ]; then
-            xvfb-run -a "$PY" tests/bench/peer_vren.py "$file" "$name" "$preset" 1,2 \
-                "$REPS" $vpng 2>/dev/null | sed 's/^/peer /' >> "$out" || true
-        fi
+        for th in 1 2; do
+            apng=""; vpng=""
+            if [ -n "$VREN_PNG" ] && [ $th = 2 ]; then
+                apng="$VREN_PNG/anamica-${name%@*}-$preset.png"
+                vpng="$VREN_PNG/vtk-${name%@*}-$preset.png"
+            fi
+            # one thread: both renderers on the same core (the cores of a
+            # shared machine differ: up to 25% here)
+            pin=""
+            [ $th = 1 ] && [ -n "$PIN" ] && pin="$PIN"
+            $pin "$B/bench_vren" "$file" "$name" "$preset" $th "$REPS" 512 $apng >> "$out" \
+                || true
+            if [ $peer_ok = 1 ]; then
+                $pin xvfb-run -a "$PY" tests/bench/peer_vren.py "$file" "$name" "$preset" $th \
+                    "$REPS" $vpng 2>/dev/null | sed 's/^/peer /' >> "$out" || true
+            fi
+        done
     done
 done
 awk '
