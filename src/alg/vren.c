@@ -21,6 +21,7 @@ typedef struct BCtx {
     int n[3];
     size_t sy, sz;
     double gm[3][3];       /* index gradient -> patient gradient (M^-T) */
+    int phase;             /* 0: the per-voxel records, 1: the bricks */
     atomic_int next;
 } BCtx;
 
@@ -64,7 +65,7 @@ vren_bricks_slab(BCtx *c, int bz)
     VrenLevel *L = &b->lv[0];
     const int *n = c->n;
     int bs = L->bs;
-    if (b->grad) {
+    if (b->grad && c->phase == 0) {
         int z1 = bz * bs + bs;
         z1 = z1 > n[2] ? n[2] : z1;
         for (int z = bz * bs; z < z1; z++) {
@@ -78,7 +79,7 @@ vren_bricks_slab(BCtx *c, int bz)
             }
         }
     }
-    if (b->cmax) {
+    if (b->cmax && c->phase == 0) {
         int z1 = bz * bs + bs;
         z1 = z1 > n[2] ? n[2] : z1;
         for (int z = bz * bs; z < z1; z++) {
@@ -105,6 +106,9 @@ vren_bricks_slab(BCtx *c, int bz)
             }
         }
     }
+    if (c->phase == 0) {
+        return;
+    }
     for (int by = 0; by < L->nb[1]; by++) {
         for (int bx = 0; bx < L->nb[0]; bx++) {
             /* cells i0 in [bs b, bs b + bs - 1] read voxels i0 - 1 .. i0 + 2 */
@@ -130,7 +134,23 @@ vren_bricks_slab(BCtx *c, int bz)
                 }
             }
             double gx = 0;
-            if (mx > mn) {
+            if (mx > mn && b->grad) {
+                /* from the records (phase 0 made them all): the largest
+                 * squared magnitude, one square root */
+                double g2 = 0;
+                for (int z = glo[2]; z <= ghi[2]; z++) {
+                    for (int y = glo[1]; y <= ghi[1]; y++) {
+                        const float *r = b->grad + 4 * ((size_t)z * c->sz + (size_t)y * c->sy);
+                        for (int x = glo[0]; x <= ghi[0]; x++) {
+                            const float *g = r + 4 * x + 1;
+                            double q = (double)g[0] * g[0] + (double)g[1] * g[1] +
+                                       (double)g[2] * g[2];
+                            g2 = q > g2 ? q : g2;
+                        }
+                    }
+                }
+                gx = sqrt(g2);
+            } else if (mx > mn) {
                 for (int z = glo[2]; z <= ghi[2]; z++) {
                     for (int y = glo[1]; y <= ghi[1]; y++) {
                         for (int x = glo[0]; x <= ghi[0]; x++) {
@@ -260,18 +280,22 @@ vren_bricks_make(VrenBricks **out, Vol *v, bool grads, Err *e)
     c.vals = vals;
     c.sy = (size_t)c.n[0];
     c.sz = (size_t)c.n[0] * (size_t)c.n[1];
-    atomic_init(&c.next, 0);
     int nt = vren_threads(0);
     nt = nt > b->lv[0].nb[2] ? b->lv[0].nb[2] : nt;
-    pthread_t th[VREN_THREADS_MAX];
-    bool started[VREN_THREADS_MAX];
-    for (int k = 1; k < nt; k++) {
-        started[k] = pthread_create(&th[k], NULL, vren_bricks_worker, &c) == 0;
-    }
-    vren_bricks_worker(&c);
-    for (int k = 1; k < nt; k++) {
-        if (started[k]) {
-            pthread_join(th[k], NULL);
+    /* two passes over the z slabs: the records, then the bricks (whose
+     * ranges reach into the next slab's records) */
+    for (c.phase = 0; c.phase < 2; c.phase++) {
+        atomic_init(&c.next, 0);
+        pthread_t th[VREN_THREADS_MAX];
+        bool started[VREN_THREADS_MAX];
+        for (int k = 1; k < nt; k++) {
+            started[k] = pthread_create(&th[k], NULL, vren_bricks_worker, &c) == 0;
+        }
+        vren_bricks_worker(&c);
+        for (int k = 1; k < nt; k++) {
+            if (started[k]) {
+                pthread_join(th[k], NULL);
+            }
         }
     }
     vren_bricks_merge(b);
