@@ -203,7 +203,7 @@ main(int argc, char **argv)
     if (ply) {
         write_ply(&m, ply);
     }
-    RastMesh rm = { &m, { 225, 190, 160 } };
+    RastMesh rm = { &m, { 225, 190, 160 }, NULL };
     RastScene s;
     rast_scene_default(&s);
     s.meshes = &rm;
