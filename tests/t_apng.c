@@ -10,6 +10,7 @@
 
 #include "core/alloc.h"
 #include "core/pix.h"
+#include "io/rfile.h"
 #include "out/out_apng.h"
 #include "out/out_png.h"
 #include "t.h"
@@ -35,22 +36,6 @@ ta_be32(const uint8_t *b)
     return (uint32_t)b[0] << 24 | (uint32_t)b[1] << 16 | (uint32_t)b[2] << 8 | b[3];
 }
 
-static uint8_t *
-ta_slurp(const char *path, size_t *n)
-{
-    FILE *fp = fopen(path, "rb");
-    if (!fp) {
-        return NULL;
-    }
-    fseek(fp, 0, SEEK_END);
-    long len = ftell(fp);
-    fseek(fp, 0, SEEK_SET);
-    uint8_t *b = malloc(len > 0 ? (size_t)len : 1);
-    *n = b ? fread(b, 1, (size_t)len, fp) : 0;
-    fclose(fp);
-    return b;
-}
-
 static void
 ta_append(TApng *t, int f, const uint8_t *d, size_t n)
 {
@@ -71,10 +56,13 @@ ta_parse(TApng *t, const char *path)
 {
     memset(t, 0, sizeof *t);
     size_t n = 0;
-    uint8_t *b = ta_slurp(path, &n);
-    if (!b) {
+    char *raw = NULL;
+    Err e;
+    err_clear(&e);
+    if (rfile_slurp(path, (size_t)1 << 28, &raw, &n, &e)) {
         return false;
     }
+    const uint8_t *b = (const uint8_t *)raw;
     static const uint8_t sig[8] = { 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n' };
     t->sig_ok = n >= 8 && memcmp(b, sig, 8) == 0;
     t->crc_ok = t->seq_ok = true;
@@ -148,7 +136,7 @@ ta_parse(TApng *t, const char *path)
     }
     t->order[no] = '\0';
     t->order_ok = pos == n;   /* no trailing bytes, no cut chunk */
-    free(b);
+    alloc_free(raw);
     return true;
 }
 

@@ -5,24 +5,19 @@
 
 #include "alg/iso.h"
 #include "alg/phantom.h"
+#include "core/alloc.h"
 #include "io/meshio.h"
+#include "io/rfile.h"
 #include "t.h"
 
+/* The file's bytes (NUL-terminated), or NULL. */
 static unsigned char *
 t_slurp(const char *path, size_t *n)
 {
-    FILE *fp = fopen(path, "rb");
-    if (!fp) {
-        return NULL;
-    }
-    fseek(fp, 0, SEEK_END);
-    long len = ftell(fp);
-    fseek(fp, 0, SEEK_SET);
-    unsigned char *b = malloc((size_t)len + 1);
-    *n = fread(b, 1, (size_t)len, fp);
-    b[*n] = 0;
-    fclose(fp);
-    return b;
+    char *b = NULL;
+    Err e;
+    err_clear(&e);
+    return rfile_slurp(path, (size_t)1 << 28, &b, n, &e) ? NULL : (unsigned char *)b;
 }
 
 static float
@@ -91,7 +86,7 @@ meshio_ply_read_back(void)
     T_EQ(fd[0], 3);
     T_EQ(t_u32(fd + 1), m.tri[3 * m.n_tri - 3]);
     T_EQ(t_u32(fd + 9), m.tri[3 * m.n_tri - 1]);
-    free(b);
+    alloc_free(b);
     mesh_done(&m);
 }
 
@@ -122,7 +117,7 @@ meshio_stl_read_back(void)
     double nx = t_f32(t0), ny = t_f32(t0 + 4), nz = t_f32(t0 + 8);
     T_NEAR(nx * nx + ny * ny + nz * nz, 1.0, 1e-6);
     T_CHECK(nx * a[0] + ny * a[1] + nz * a[2] > 0);
-    free(b);
+    alloc_free(b);
     mesh_done(&m);
 }
 

@@ -989,7 +989,7 @@ vren_img_meta(Img *im, const Camera *cam)
     }
 }
 
-static double
+double
 vren_min_spacing(const Vol *v)
 {
     double s = INFINITY;

@@ -16,12 +16,12 @@
  * (edge values held constant over the last half voxel); the camera's scene
  * box is that footprint in patient mm.
  *
- * Speed: bricks of VREN_BRICK^3 cells keep the min and max of the values
- * their samples and gradients can read; a brick whose range the transfer
- * function shows nowhere (tf_may_show) is jumped over, and in mip a brick
- * whose max is not above the ray's current max.  Skipping is exact (the
- * picture is the same with no_skip).  16 x 16 pixel tiles are shared among
- * threads through an atomic counter.
+ * Speed: bricks (4^3 cells for surface and transparent, 8^3 for mip) keep
+ * the min and max of the values their samples and gradients can read; a
+ * brick whose range the transfer function shows nowhere (tf_may_show) is
+ * jumped over, and in mip a brick that cannot beat the ray's maximum.
+ * Skipping is exact (the picture is the same with no_skip); doc/vren.md.
+ * 16 x 16 pixel tiles are shared among threads through an atomic counter.
  *
  * Cut-away blocks: every sample inside a cut is removed.  The first sample
  * inside the volume after a ray leaves a cut is a wall: when its value is at
@@ -44,7 +44,6 @@
 #include "tf.h"
 #include "view.h"
 
-#define VREN_BRICK 8
 #define VREN_CUTS_MAX 64
 #define VREN_GRAD_MAX_BYTES ((size_t)512 << 20)
 /* Most samples per ray (a smaller step is refused). */
@@ -111,6 +110,10 @@ int vren_camera(Camera *c, const Vol *v, const View *view, Err *e);
  * VREN_SAMPLES_MAX samples across the volume), preview or too many cuts;
  * ERR_CANCELLED when pg is cancelled. */
 int vren_render(Img **img, Img **depth, Vol *v, const VrenOpts *o, Progress *pg, Err *e);
+
+/* The smallest voxel spacing (mm; 1 for a degenerate matrix): the default
+ * step, and what steps "in voxels" multiply. */
+double vren_min_spacing(const Vol *v);
 
 /* Trilinear value at a fractional voxel index (clamped to the volume), for
  * profiles and tests. */

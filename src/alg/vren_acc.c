@@ -4,22 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "../core/mat.h"
-
-/* 8-bit value of pixel channel x (composite: 0..255; mip: the window). */
-static double
-vren_acc_byte(float x, const Tf *tf)
-{
-    double v = x;
-    if (tf->mode == TF_MIP) {
-        if (!isfinite(v)) {
-            return 0;
-        }
-        v = 255.0 * (v - tf->lo) / (tf->hi - tf->lo);
-    }
-    v = v < 0 ? 0 : (v > 255 ? 255 : v);
-    return floor(v + 0.5);
-}
+#include "../core/pix.h"
 
 double
 vren_rmse(const Img *a, const Img *b, const Tf *tf)
@@ -27,24 +12,21 @@ vren_rmse(const Img *a, const Img *b, const Tf *tf)
     if (!a || !b || a->w != b->w || a->h != b->h || a->nc != b->nc) {
         return NAN;
     }
+    /* the levels the PNG shows (pix_map): mip through the window, a missed
+     * ray (NaN) as 0 */
+    double lo = 0, scale = 1;
+    if (tf->mode == TF_MIP) {
+        lo = tf->lo;
+        scale = 255.0 / (tf->hi - tf->lo);
+    }
     size_t n = (size_t)a->w * (size_t)a->h * (size_t)a->nc;
     double s = 0;
     for (size_t i = 0; i < n; i++) {
-        double d = vren_acc_byte(a->data[i], tf) - vren_acc_byte(b->data[i], tf);
+        double d = (double)pix_map(a->data[i], lo, scale) -
+                   (double)pix_map(b->data[i], lo, scale);
         s += d * d;
     }
     return n ? sqrt(s / (double)n) : 0;
-}
-
-static double
-vren_acc_hmin(const Vol *v)
-{
-    double s = INFINITY;
-    for (int a = 0; a < 3; a++) {
-        double c = mat4_col_norm(&v->ijk_to_ras, a);
-        s = c > 0 && c < s ? c : s;
-    }
-    return isfinite(s) ? s : 1.0;
 }
 
 int
@@ -61,7 +43,7 @@ vren_step_for_error(VrenAcc *out, Vol *v, const VrenOpts *o, double target, Prog
     int k = side / 128;
     q.preview = k < 1 ? 1 : (k > 64 ? 64 : k);
     out->rays_k = q.preview;
-    double h = vren_acc_hmin(v);
+    double h = vren_min_spacing(v);
     q.step = out->ref_step = h / 16;
     Img *ref = NULL;
     int rc = vren_render(&ref, NULL, v, &q, pg, e);

@@ -4,11 +4,12 @@
  * vren.c, computed in float with the value and gradient of a sample
  * interpolated together (one 4-float record per voxel: 7 vector lerps), a
  * ray walked brick by brick (a brick's lookup once, not per sample), a
- * table for the specular power, and a first-hit map: per 4 x 4 pixels the
- * part of the rays that can meet an active brick, from the active bricks'
- * projected boxes, so a ray starts at the head's front, not at the
- * volume's.  All of it exact in the sense of doc/vren.md: skipping changes
- * nothing in the picture (tested against no_skip). */
+ * table for the specular power, and where a ray can first meet an active
+ * brick: per pixel from the active region's rasterised front faces
+ * (orthographic), per 4 x 4 pixels from the bricks' bounding spheres
+ * (perspective), so a ray starts at the head's front, not at the volume's.
+ * All of it exact in the sense of doc/vren.md: skipping changes nothing in
+ * the picture (tested against no_skip). */
 #include <math.h>
 #include <string.h>
 

@@ -1,5 +1,5 @@
 /* vren_int.h - what vren.c (setup, bricks, the general ray loop) and
- * vren_fast.c (the ray loops of the common case, the first-hit map) share.
+ * vren_fast.c (the ray loops of the common case, the first-hit maps) share.
  * Not part of the alg interface: include vren.h instead. */
 #ifndef ANAMICA_VREN_INT_H
 #define ANAMICA_VREN_INT_H
@@ -14,7 +14,8 @@
 #define VREN_THREADS_MAX 256
 /* Specular table: pow(x, shininess) at x = i / VREN_SPEC_N, linear between. */
 #define VREN_SPEC_N 1024
-/* The first-hit map keeps one ray interval per FH_CELL x FH_CELL pixels. */
+/* The perspective first-hit map keeps one ray interval per FH_CELL x FH_CELL
+ * pixels. */
 #define VREN_FH_CELL 4
 
 /* One brick grid: bricks of bs^3 cells (cell i0 in brick i0 / bs per axis). */

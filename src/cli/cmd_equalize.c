@@ -43,8 +43,7 @@ CLI_COMMAND(equalize, "histogram equalisation of a 2-D image or of an intensity 
 {
     CliImgIn in;
     memset(&in, 0, sizeof in);
-    const char *range_s = NULL, *window_s = NULL, *repeat_s = "1", *out = NULL, *v;
-    bool json = false, labels = true;
+    const char *range_s = NULL, *v;
     CliOut oo;
     cli_out_init(&oo);
     int oc;
@@ -66,11 +65,8 @@ CLI_COMMAND(equalize, "histogram equalisation of a 2-D image or of an intensity 
             in.in.paths[in.in.n_paths++] = argv[i];
         }
     }
-    window_s = oo.window;
-    repeat_s = oo.repeat;
-    out = oo.out;
-    json = oo.json;
-    labels = oo.labels;
+    const char *window_s = oo.window, *repeat_s = oo.repeat, *out = oo.out;
+    bool json = oo.json, labels = oo.labels;
     if (in.in.n_paths == 0) {
         return cli_usage("equalize", "no input image given");
     }

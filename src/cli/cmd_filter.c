@@ -58,8 +58,7 @@ CLI_COMMAND(filter, "2-D filters: gaussian, lowpass, invgauss, highpass, sobel, 
     CliImgIn in;
     memset(&in, 0, sizeof in);
     const char *op_s = NULL, *sigma_s = NULL, *size_s = NULL, *amount_s = NULL, *comp_s = "mag";
-    const char *nb_s = "4", *window_s = NULL, *threads_s = "1", *repeat_s = "1", *out = NULL, *v;
-    bool json = false, labels = true;
+    const char *nb_s = "4", *threads_s = "1", *v;
     CliOut oo;
     cli_out_init(&oo);
     int oc;
@@ -94,11 +93,8 @@ CLI_COMMAND(filter, "2-D filters: gaussian, lowpass, invgauss, highpass, sobel, 
             in.in.paths[in.in.n_paths++] = argv[i];
         }
     }
-    window_s = oo.window;
-    repeat_s = oo.repeat;
-    out = oo.out;
-    json = oo.json;
-    labels = oo.labels;
+    const char *window_s = oo.window, *repeat_s = oo.repeat, *out = oo.out;
+    bool json = oo.json, labels = oo.labels;
     if (in.in.n_paths == 0) {
         return cli_usage("filter", "no input image given");
     }

@@ -40,8 +40,7 @@ CLI_COMMAND(zoom, "resize a 2-D image to any size (bilinear)")
 {
     CliImgIn in;
     memset(&in, 0, sizeof in);
-    const char *size_s = NULL, *window_s = NULL, *repeat_s = "1", *out = NULL, *v;
-    bool json = false, labels = true;
+    const char *size_s = NULL, *v;
     CliOut oo;
     cli_out_init(&oo);
     int oc;
@@ -63,11 +62,8 @@ CLI_COMMAND(zoom, "resize a 2-D image to any size (bilinear)")
             in.in.paths[in.in.n_paths++] = argv[i];
         }
     }
-    window_s = oo.window;
-    repeat_s = oo.repeat;
-    out = oo.out;
-    json = oo.json;
-    labels = oo.labels;
+    const char *window_s = oo.window, *repeat_s = oo.repeat, *out = oo.out;
+    bool json = oo.json, labels = oo.labels;
     if (in.in.n_paths == 0) {
         return cli_usage("zoom", "no input image given");
     }

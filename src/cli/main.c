@@ -1,8 +1,5 @@
 /* main.c - `anamica SUBCOMMAND [options]`: dispatch and global help. */
 #include <stdio.h>
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -41,13 +38,7 @@ main_help(FILE *fp)
 int
 main(int argc, char **argv)
 {
-#ifdef __GLIBC__
-    /* Image-sized blocks (a frame, a slice) come and go at every redraw:
-     * served from the heap and kept, they are not mapped afresh (and their
-     * pages faulted in and zeroed) each time. */
-    mallopt(M_MMAP_THRESHOLD, 32 << 20);
-    mallopt(M_TRIM_THRESHOLD, 128 << 20);
-#endif
+    alloc_keep_heap();
     /* Keep the command line for the tEXt chunk of every PNG written. */
     static char line[4096];
     size_t n = 0;

@@ -8,6 +8,9 @@
 #include <string.h>
 #include <sys/mman.h>
 #include <unistd.h>
+#ifdef __GLIBC__   /* defined by the headers above */
+#include <malloc.h>
+#endif
 
 static atomic_size_t g_limit;      /* 0 = not yet initialised */
 static atomic_long g_fail_after;   /* fault injection countdown */
@@ -127,4 +130,13 @@ void
 alloc_free(void *p)
 {
     free(p);
+}
+
+void
+alloc_keep_heap(void)
+{
+#ifdef __GLIBC__
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 128 << 20);
+#endif
 }

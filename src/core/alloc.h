@@ -34,6 +34,11 @@ void alloc_limit_set(size_t bytes);
 /* Tests: make the n-th allocation from now fail (0 disables). */
 void alloc_fail_after(long n);
 
+/* For a program's main: image-sized blocks (a frame, a slice) that come and
+ * go at every redraw are served from the heap and kept, not mapped afresh
+ * (their pages faulted in and zeroed) each time.  glibc only; else nothing. */
+void alloc_keep_heap(void);
+
 /* Formats a byte count as "1.5 GiB" into buf. */
 const char *alloc_size_str(char *buf, size_t len, double bytes);
 

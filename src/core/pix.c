@@ -38,7 +38,7 @@ pix_free(Pix *p)
     }
 }
 
-static uint8_t
+uint8_t
 pix_map(double v, double lo, double scale)
 {
     double t = (v - lo) * scale;

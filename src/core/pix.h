@@ -21,6 +21,10 @@ typedef struct Pix {
 Pix *pix_new(int w, int h, int nc, Err *e);
 void pix_free(Pix *p);
 
+/* One value as an 8-bit level: (v - lo) * scale, clamped to 0..255,
+ * rounded to nearest (NaN and below 0 give 0). */
+uint8_t pix_map(double v, double lo, double scale);
+
 /* Maps im linearly so lo -> 0 and hi -> 255 (clamped).  lo >= hi maps with
  * a step at lo.  NaN pixels become the `outside` colour: a grey image turns
  * into RGB when it has any NaN, so the colour can be shown. */

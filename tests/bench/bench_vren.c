@@ -21,15 +21,14 @@
  * Presets as the CLI: CT (HU) when the smallest value is below -500. */
 #include <math.h>
 #include <stdio.h>
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
 #include "alg/tf.h"
 #include "alg/vren.h"
+#include "alg/vren_acc.h"
+#include "core/alloc.h"
 #include "core/pix.h"
 #include "io/vio.h"
 #include "out/out_png.h"
@@ -102,48 +101,10 @@ timed(Img **out, Vol *v, const VrenOpts *o, int reps, double *wall, double *cpu,
     return 0;
 }
 
-/* One value as the CLI's PNG writer makes it (pix.c): (v - lo) * 255 / (hi - lo),
- * clamped, rounded; NaN (a missed mip ray) as lo. */
-static double
-to8(float v, double lo, double scale)
-{
-    double t = isnan(v) ? 0.0 : (v - lo) * scale;
-    return t > 0.0 ? (t >= 255.0 ? 255.0 : (double)lrint(t)) : 0.0;
-}
-
-/* RMSE over all pixels and channels of the 8-bit images */
-static double
-rmse(const Img *a, const Img *b, const Tf *tf)
-{
-    double lo = 0, scale = 1;
-    if (tf->mode == TF_MIP) {
-        lo = tf->lo;
-        scale = 255.0 / (tf->hi - tf->lo);
-    }
-    double s = 0;
-    size_t n = (size_t)a->w * (size_t)a->h * (size_t)a->nc;
-    for (size_t i = 0; i < n; i++) {
-        double d = to8(a->data[i], lo, scale) - to8(b->data[i], lo, scale);
-        s += d * d;
-    }
-    return sqrt(s / (double)n);
-}
-
 static double
 psnr(double r)
 {
     return r > 0 ? 20 * log10(255 / r) : INFINITY;
-}
-
-/* The smallest voxel spacing (mm): steps are given in voxels. */
-static double
-min_spacing(const Vol *v)
-{
-    double s = v->spacing[0];
-    for (int k = 1; k < 3; k++) {
-        s = v->spacing[k] < s ? v->spacing[k] : s;
-    }
-    return s;
 }
 
 /* The last frame as `anamica render` writes it (mip: missed rays as tf.lo). */
@@ -179,7 +140,7 @@ static int
 reference(Img **ref, Vol *v, const VrenOpts *o, double div, Err *e)
 {
     VrenOpts r = *o;
-    r.step = min_spacing(v) / div;
+    r.step = vren_min_spacing(v) / div;
     r.preview = 1;
     r.threads = 0;
     return vren_render(ref, NULL, v, &r, NULL, e);
@@ -202,7 +163,7 @@ accuracy(const char *file, const char *preset, int w)
     o.threads = 2;
     Img *ref = NULL;
     double rw, rc;
-    double sp = min_spacing(v);
+    double sp = vren_min_spacing(v);
     o.step = sp / 16;
     if (timed(&ref, v, &o, 1, &rw, &rc, &e)) {
         fprintf(stderr, "bench_vren: %s\n", e.msg);
@@ -222,7 +183,7 @@ accuracy(const char *file, const char *preset, int w)
             fprintf(stderr, "bench_vren: %s\n", e.msg);
             return 1;
         }
-        double r = rmse(im, ref, &o.tf);
+        double r = vren_rmse(im, ref, &o.tf);
         char label[48];
         if (prev[k] > 1) {
             snprintf(label, sizeof label, "%g voxel, preview %d", steps[k], prev[k]);
@@ -251,11 +212,7 @@ fail(Err *e, VrenBricks *br, Vol *v, Img *ref)
 int
 main(int argc, char **argv)
 {
-#ifdef __GLIBC__
-    /* as the anamica binary (src/cli/main.c): frames reuse heap memory */
-    mallopt(M_MMAP_THRESHOLD, 32 << 20);
-    mallopt(M_TRIM_THRESHOLD, 128 << 20);
-#endif
+    alloc_keep_heap();   /* as the anamica binary */
     if (argc == 5 && !strcmp(argv[1], "acc")) {
         return accuracy(argv[2], argv[3], atoi(argv[4]));
     }
@@ -302,38 +259,25 @@ main(int argc, char **argv)
     if (reference(&ref, v, &o, ref_div(), &e)) {
         return fail(&e, br, v, ref);
     }
-    for (int k = 0; k < nth; k++) {
-        o.threads = ths[k];
-        double tw, tc;
-        Img *im = NULL;
-        if (timed(NULL, v, &o, 1, &tw, &tc, &e) || timed(&im, v, &o, reps, &tw, &tc, &e)) {
-            return fail(&e, br, v, ref);
-        }
-        double r = rmse(im, ref, &o.tf);
-        printf("vren-%s %s %d %.2f %.2f %.2f %.3f %.2f\n", argv[3], argv[2], o.threads, tw, tc,
-               bms, r, psnr(r));
-        fflush(stdout);
-        if (png && k == nth - 1 && write_png(png, im, &o.tf, &e)) {
-            img_free(im);
-            return fail(&e, br, v, ref);
-        }
-        img_free(im);
-    }
-    /* VREN_STEPS: more steps (voxels), each line with " step=S", for the
-     * comparison at equal error in run_vren.sh */
+    /* step 1 voxel (the default), then VREN_STEPS: more steps (voxels), their
+     * lines ending in " step=S", for the comparison at equal error in
+     * run_vren.sh */
+    double steps[17] = { 1 };
+    int nst = 1;
     const char *sl = getenv("VREN_STEPS");
-    sl = sl ? sl : "2,0.5,0.25";
-    for (const char *t = sl; *t;) {
+    for (const char *t = sl ? sl : "2,0.5,0.25"; *t && nst < 17;) {
         char *end;
         double st = strtod(t, &end);
         if (end == t) {
             break;
         }
         t = *end == ',' ? end + 1 : end;
-        if (!(st > 0) || st == 1) {
-            continue;
+        if (st > 0 && st != 1) {
+            steps[nst++] = st;
         }
-        o.step = st * min_spacing(v);
+    }
+    for (int si = 0; si < nst; si++) {
+        o.step = si ? steps[si] * vren_min_spacing(v) : 0;
         for (int k = 0; k < nth; k++) {
             o.threads = ths[k];
             double tw, tc;
@@ -341,10 +285,18 @@ main(int argc, char **argv)
             if (timed(NULL, v, &o, 1, &tw, &tc, &e) || timed(&im, v, &o, reps, &tw, &tc, &e)) {
                 return fail(&e, br, v, ref);
             }
-            double r = rmse(im, ref, &o.tf);
-            printf("vren-%s %s %d %.2f %.2f %.2f %.3f %.2f step=%g\n", argv[3], argv[2],
-                   o.threads, tw, tc, bms, r, psnr(r), st);
+            double r = vren_rmse(im, ref, &o.tf);
+            char suffix[32] = "";
+            if (si) {
+                snprintf(suffix, sizeof suffix, " step=%g", steps[si]);
+            }
+            printf("vren-%s %s %d %.2f %.2f %.2f %.3f %.2f%s\n", argv[3], argv[2], o.threads,
+                   tw, tc, bms, r, psnr(r), suffix);
             fflush(stdout);
+            if (!si && png && k == nth - 1 && write_png(png, im, &o.tf, &e)) {
+                img_free(im);
+                return fail(&e, br, v, ref);
+            }
             img_free(im);
         }
     }

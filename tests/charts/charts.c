@@ -21,6 +21,7 @@
 #include "alg/section.h"
 #include "alg/tf.h"
 #include "alg/vren.h"
+#include "alg/vren_acc.h"
 #include "core/alloc.h"
 #include "io/vio.h"
 #include "out/out_png.h"
@@ -256,18 +257,6 @@ chart_iso(PhantomKind kind, const char *peers)
 /* ---- volume rendering ------------------------------------------------ */
 
 static double
-img_rmse8(const Img *a, const Img *b)
-{
-    double s = 0;
-    size_t n = (size_t)a->w * (size_t)a->h * (size_t)a->nc;
-    for (size_t i = 0; i < n; i++) {
-        double d = floor(a->data[i] + 0.5) - floor(b->data[i] + 0.5);   /* as in a PNG */
-        s += d * d;
-    }
-    return sqrt(s / (double)n);
-}
-
-static double
 vren_time(Img **out, Vol *v, const VrenOpts *o, int reps)
 {
     double t[8];
@@ -334,7 +323,7 @@ chart_vren(const char *ch2)
             o.preview = prev[p];
             Img *im = NULL;
             double ms = vren_time(&im, v, &o, 5);
-            double r = img_rmse8(im, ref);
+            double r = vren_rmse(im, ref, &o.tf);
             printf("| %g | %d | %.1f | %.3f | %.1f |\n", steps[s], prev[p], ms, r,
                    r > 0 ? 20 * log10(255 / r) : INFINITY);
             curve_add(&c[p], ms, r);
