@@ -38,7 +38,7 @@ CPPFLAGS += -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE
 CFLAGS  += -std=c11 $(OPT) $(WARN) -pthread
 LDLIBS  += $(PKG_LIBS) -lm -pthread
 
-LIB_SRC  = $(sort $(wildcard src/core/*.c src/io/*.c src/alg/*.c src/out/*.c src/job/*.c src/script/*.c))
+LIB_SRC  = $(sort $(wildcard src/core/*.c src/io/*.c src/alg/*.c src/show/*.c src/job/*.c src/script/*.c))
 CLI_SRC  = $(sort $(wildcard src/cli/*.c))
 UI_SRC   = $(sort $(wildcard src/ui/*.c))
 TEST_SRC = $(sort $(wildcard tests/*.c))

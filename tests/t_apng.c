@@ -11,8 +11,8 @@
 #include "core/alloc.h"
 #include "core/pix.h"
 #include "io/rfile.h"
-#include "out/out_apng.h"
-#include "out/out_png.h"
+#include "show/out_apng.h"
+#include "show/out_png.h"
 #include "t.h"
 
 #define TA_MAXF 8

@@ -10,8 +10,8 @@
 #include "core/pix.h"
 #include "core/vol.h"
 #include "io/img2d.h"
-#include "out/out_png.h"
-#include "out/out_sixel.h"
+#include "show/out_png.h"
+#include "show/out_sixel.h"
 #include "t.h"
 
 #define T_SIXEL_CHECK "/work/shared/tools/sixel-check"

@@ -4,8 +4,8 @@
 #include <string.h>
 
 #include "core/pix.h"
-#include "out/out_png.h"
-#include "out/plot.h"
+#include "show/out_png.h"
+#include "show/plot.h"
 #include "t.h"
 
 static const uint8_t *

@@ -7,7 +7,7 @@
 #include "alg/rast.h"
 #include "core/alloc.h"
 #include "core/pix.h"
-#include "out/out_png.h"
+#include "show/out_png.h"
 #include "t.h"
 
 /* --- test meshes ---------------------------------------------------------- */

@@ -8,8 +8,8 @@
 #include "../core/draw.h"
 #include "../core/pix.h"
 #include "../io/rfile.h"
-#include "../out/out_png.h"
-#include "../out/out_sixel.h"
+#include "../show/out_png.h"
+#include "../show/out_sixel.h"
 #include "cli.h"
 
 const char *cli_cmdline = "anamica";

@@ -9,9 +9,9 @@
 #include "../alg/turn.h"
 #include "../core/alloc.h"
 #include "../io/rfile.h"
-#include "../out/out_png.h"
-#include "../out/out_sixel.h"
-#include "../out/plot.h"
+#include "../show/out_png.h"
+#include "../show/out_sixel.h"
+#include "../show/plot.h"
 #include "../alg/cmproi.h"
 #include "cli.h"
 

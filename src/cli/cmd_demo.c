@@ -13,9 +13,9 @@
 #include "../core/draw.h"
 #include "../core/orient.h"
 #include "../core/pix.h"
-#include "../out/out_sixel.h"
-#include "../out/out_text.h"
-#include "../out/term.h"
+#include "../show/out_sixel.h"
+#include "../show/out_text.h"
+#include "../show/term.h"
 #include "cli.h"
 
 /* Scales im so that it fits w x h pixels, keeping its aspect. */

@@ -6,9 +6,9 @@
 #include "../alg/hist.h"
 #include "../core/pix.h"
 #include "../io/rfile.h"
-#include "../out/out_png.h"
-#include "../out/out_sixel.h"
-#include "../out/plot.h"
+#include "../show/out_png.h"
+#include "../show/out_sixel.h"
+#include "../show/plot.h"
 #include "cli.h"
 
 static void

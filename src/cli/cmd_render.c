@@ -14,10 +14,10 @@
 #include "../core/alloc.h"
 #include "../core/pix.h"
 #include "../io/rfile.h"
-#include "../out/out_apng.h"
-#include "../out/out_sixel.h"
-#include "../out/out_text.h"
-#include "../out/term.h"
+#include "../show/out_apng.h"
+#include "../show/out_sixel.h"
+#include "../show/out_text.h"
+#include "../show/term.h"
 #include "cli.h"
 
 #define RENDER_CUTS_MAX 64

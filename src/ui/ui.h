@@ -17,7 +17,7 @@
 #include "../core/img.h"
 #include "../core/pix.h"
 #include "../core/vol.h"
-#include "../out/term.h"
+#include "../show/term.h"
 
 typedef enum { UI_GFX_NONE, UI_GFX_CELLS, UI_GFX_SIXEL, UI_GFX_COUNT } UiGfx;
 

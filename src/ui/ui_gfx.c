@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../out/out_sixel.h"
+#include "../show/out_sixel.h"
 #include "ui.h"
 
 static const char *const ui_gfx_names[UI_GFX_COUNT] = { "none", "cells", "sixel" };

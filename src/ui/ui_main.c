@@ -16,7 +16,7 @@
 #include "../alg/vren.h"
 #include "../core/orient.h"
 #include "../io/vio.h"
-#include "../out/out_png.h"
+#include "../show/out_png.h"
 #include "ui_int.h"
 
 #ifndef ANAMICA_KEYMAPS_DIR

@@ -34,8 +34,8 @@
 #include "../core/orient.h"
 #include "../io/meshio.h"
 #include "../io/vio.h"
-#include "../out/out_png.h"
-#include "../out/plot.h"
+#include "../show/out_png.h"
+#include "../show/plot.h"
 #include "ui_int.h"
 
 void

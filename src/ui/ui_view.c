@@ -7,7 +7,7 @@
 #include "../alg/zoom.h"
 #include "../core/draw.h"
 #include "../alg/rast.h"
-#include "../out/plot.h"
+#include "../show/plot.h"
 #include "ui_int.h"
 
 /* Physical height of a raster pixel over its width: 1 for sixel, about 1

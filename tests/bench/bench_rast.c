@@ -21,7 +21,7 @@
 #include "alg/rast.h"
 #include "core/pix.h"
 #include "io/vio.h"
-#include "out/out_png.h"
+#include "show/out_png.h"
 
 static double
 now_ms(void)

@@ -31,7 +31,7 @@
 #include "core/alloc.h"
 #include "core/pix.h"
 #include "io/vio.h"
-#include "out/out_png.h"
+#include "show/out_png.h"
 
 static double
 now_ms(clockid_t id)

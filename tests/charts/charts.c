@@ -24,8 +24,8 @@
 #include "alg/vren_acc.h"
 #include "core/alloc.h"
 #include "io/vio.h"
-#include "out/out_png.h"
-#include "out/plot.h"
+#include "show/out_png.h"
+#include "show/plot.h"
 
 #define CHARTS_W 960
 #define CHARTS_H 640

@@ -25,7 +25,7 @@ command -v "$CC" >/dev/null || { echo "fuzz: $CC not found (libFuzzer needs clan
 mkdir -p $B/obj $B/crashes $B/log || exit 1
 
 # The library: only what the readers and parsers need (io, core, alg, script;
-# out/job/ui are not reached).  Rebuilt when a source is newer than its object.
+# show/job/ui are not reached).  Rebuilt when a source is newer than its object.
 for s in src/core/*.c src/io/*.c src/alg/*.c src/script/*.c; do
     o=$B/obj/$(echo "$s" | tr / _ | sed 's/\.c$/.o/')
     if [ ! -f "$o" ] || [ "$s" -nt "$o" ] || [ -n "$(find src -name '*.h' -newer "$o")" ]; then
