@@ -38,7 +38,7 @@ CPPFLAGS += -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE
 CFLAGS  += -std=c11 $(OPT) $(WARN) -pthread
 LDLIBS  += $(PKG_LIBS) -lm -pthread
 
-LIB_SRC  = $(sort $(wildcard src/core/*.c src/io/*.c src/alg/*.c src/show/*.c src/job/*.c src/script/*.c))
+LIB_SRC  = $(sort $(wildcard src/core/*.c src/io/*.c src/alg/*.c src/show/*.c src/job/*.c src/script/*.c src/ops/*.c))
 CLI_SRC  = $(sort $(wildcard src/cli/*.c))
 UI_SRC   = $(sort $(wildcard src/ui/*.c))
 TEST_SRC = $(sort $(wildcard tests/*.c))
@@ -76,6 +76,15 @@ $(BUILD)/cli/cli_cmds.inc: $(CLI_SRC) Makefile
 	@mkdir -p $(dir $@)
 	@sed -n 's/^CLI_COMMAND(\([a-z_0-9]*\), *\(".*"\))$$/CLI_CMD(\1, \2)/p' \
 	    $(filter src/cli/cmd_%.c,$(CLI_SRC)) > $@.tmp && mv $@.tmp $@
+
+# The operation registry comes from the OP_DECLARE(name) lines of src/ops/op_*.c.
+OPS_SRC = $(sort $(wildcard src/ops/op_*.c))
+$(BUILD)/ops/ops.inc: $(OPS_SRC) Makefile
+	@mkdir -p $(dir $@)
+	@sed -n 's/^OP_DECLARE(\([a-z_0-9]*\)).*$$/OP_ENTRY(\1)/p' $(OPS_SRC) > $@.tmp && mv $@.tmp $@
+
+$(BUILD)/src/ops/op_table.o: $(BUILD)/ops/ops.inc
+$(BUILD)/src/ops/op_table.o: CPPFLAGS += -I$(BUILD)/ops
 
 $(BUILD)/src/cli/main.o: $(BUILD)/cli/cli_cmds.inc
 $(BUILD)/src/cli/main.o: CPPFLAGS += -I$(BUILD)/cli

@@ -1,0 +1,265 @@
+/* cli_op.c - the one command-line driver of every operation in the table. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "../alg/pctl.h"
+#include "../io/meshio.h"
+#include "cli.h"
+#include "cli_op.h"
+
+static double
+now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + (double)t.tv_nsec * 1e-9;
+}
+
+static int
+cmp_dbl(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+int
+cli_op_threads(const OpArgs *a)
+{
+    if (op_given(a, "threads")) {
+        return (int)op_int(a, "threads");
+    }
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    return n < 1 ? 1 : n > 64 ? 64 : (int)n;
+}
+
+static void
+fill_input(const OpArgs *a, CliInput *ci)
+{
+    memset(ci, 0, sizeof *ci);
+    ci->frame = op_str(a, "frame");
+    ci->raw = op_given(a, "raw") ? op_str(a, "raw") : NULL;
+    ci->type = op_str(a, "type");
+    ci->endian = op_given(a, "endian") ? op_str(a, "endian") : NULL;
+    ci->spacing = op_str(a, "spacing");
+    ci->skip = op_str(a, "skip");
+    ci->slice_mm = op_str(a, "slice-spacing");
+}
+
+void
+cli_op_in_free(OpIn *in)
+{
+    img_free((Img *)in->img);
+    vol_unref(in->vol);
+    for (int i = 0; i < in->n_imgs; i++) {
+        img_free((Img *)in->imgs[i]);
+    }
+    memset(in, 0, sizeof *in);
+}
+
+int
+cli_op_load(const OpArgs *a, OpIn *in)
+{
+    memset(in, 0, sizeof *in);
+    in->threads = cli_op_threads(a);
+    const Op *op = a->op;
+    CliImgIn ii;
+    memset(&ii, 0, sizeof ii);
+    fill_input(a, &ii.in);
+    if (op->in == OPI_IMAGES) {
+        /* NAME=FILE arguments: each its own image, read with the same options */
+        for (int i = 0; i < a->n_pos && in->n_imgs < 16; i++) {
+            char *eq = strchr(a->pos[i], '=');
+            if (!eq || eq == a->pos[i]) {
+                continue;
+            }
+            ii.in.paths[0] = eq + 1;
+            ii.in.n_paths = 1;
+            ii.axis = op_str(a, "axis");
+            ii.index = op_str(a, "index");
+            Img *im;
+            int rc = cli_img_load(&ii, &im);
+            if (rc) {
+                cli_op_in_free(in);
+                return rc;
+            }
+            in->names[in->n_imgs] = a->pos[i];
+            in->imgs[in->n_imgs++] = im;
+        }
+        return CLI_OK;
+    }
+    if (op->in == OPI_NONE) {
+        return CLI_OK;
+    }
+    for (int i = 0; i < a->n_pos && ii.in.n_paths < 1024; i++) {
+        ii.in.paths[ii.in.n_paths++] = a->pos[i];
+    }
+    if (op->in == OPI_VOLUME) {
+        return cli_input_load(&ii.in, &in->vol);
+    }
+    ii.axis = op_str(a, "axis");
+    ii.index = op_str(a, "index");
+    ii.neurological = op_flag(a, "neurological");
+    Img *im;
+    int rc = cli_img_load(&ii, &im);
+    in->img = im;
+    return rc;
+}
+
+static void
+json_measures(FILE *fp, const OpResult *res, bool comma)
+{
+    for (int i = 0; i < res->n_m; i++) {
+        double v = res->m[i].value;
+        if (isfinite(v)) {
+            fprintf(fp, "%s\"%s\": %.9g", comma || i ? ", " : "", res->m[i].name, v);
+        } else {
+            fprintf(fp, "%s\"%s\": null", comma || i ? ", " : "", res->m[i].name);
+        }
+    }
+}
+
+static int
+emit_image(const OpArgs *a, const OpResult *res, int repeat, int threads)
+{
+    const Img *im = res->img;
+    double lo = 0, hi = 0;
+    Err e;
+    err_clear(&e);
+    int n;
+    const double *w = op_vec(a, "window", &n);
+    if (w && op_given(a, "window")) {
+        lo = w[0];
+        hi = w[1];
+    } else if (res->window[1] > res->window[0]) {
+        lo = res->window[0];
+        hi = res->window[1];
+    } else {
+        if (pctl_img(im, 0.5, 99.5, &lo, &hi, &e)) {
+            return cli_fail(&e);
+        }
+        if (!(hi > lo)) {
+            hi = (isfinite(lo) ? lo : (lo = 0)) + 1.0; /* a constant result */
+        }
+    }
+    const char *out = op_str(a, "output");
+    if (out) {
+        int rc = cli_img_write(out, im, lo, hi, !op_flag(a, "no-labels"));
+        if (rc) {
+            return rc;
+        }
+    }
+    if (op_flag(a, "json")) {
+        double mn, mx;
+        img_range(im, &mn, &mx);
+        FILE *fp = out && strcmp(out, "-") == 0 ? stderr : stdout;
+        fprintf(fp, "{\"op\": \"%s\", \"width\": %d, \"height\": %d, \"spacing\": [%.9g, %.9g], "
+                "\"min\": %.9g, \"max\": %.9g, \"window\": [%.9g, %.9g], \"threads\": %d, "
+                "\"repeat\": %d, \"seconds\": %.9f", res->title[0] ? res->title : a->op->name,
+                im->w, im->h, im->spacing[0], im->spacing[1], isfinite(mn) ? mn : 0,
+                isfinite(mx) ? mx : 0, lo, hi, threads, repeat, res->seconds);
+        json_measures(fp, res, true);
+        fprintf(fp, "}\n");
+    }
+    return CLI_OK;
+}
+
+int
+cli_op_emit(const OpArgs *a, const OpResult *res, int repeat, int threads)
+{
+    Err e;
+    err_clear(&e);
+    const char *out = op_str(a, "output");
+    switch (res->kind) {
+    case OPR_IMAGE:
+        return emit_image(a, res, repeat, threads);
+    case OPR_VOLUME:
+        if (out && vio_write(out, res->vol, &e)) {
+            return cli_fail(&e);
+        }
+        break;
+    case OPR_MESH:
+        if (out && meshio_write(out, &res->mesh, &e)) {
+            return cli_fail(&e);
+        }
+        break;
+    default:
+        break;
+    }
+    if (res->kind == OPR_IMAGE) {
+        return CLI_OK;
+    }
+    if (op_flag(a, "json")) {
+        printf("{\"op\": \"%s\"", a->op->name);
+        json_measures(stdout, res, true);
+        printf(", \"seconds\": %.9f}\n", res->seconds);
+    } else {
+        if (res->text) {
+            fputs(res->text, stdout);
+        }
+        for (int i = 0; i < res->n_m; i++) {
+            printf("%s: %.6g%s%s\n", res->m[i].name, res->m[i].value, res->m[i].unit ? " " : "",
+                   res->m[i].unit ? res->m[i].unit : "");
+        }
+    }
+    return CLI_OK;
+}
+
+int
+cli_op_main(const Op *op, int argc, char **argv)
+{
+    char name[80];
+    op_cli_name(op, name, sizeof name);
+    OpArgs a;
+    bool help;
+    Err e;
+    err_clear(&e);
+    if (op_parse(&a, op, argc, argv, &help, &e)) {
+        op_args_free(&a);
+        return e.code == ERR_USAGE ? cli_usage(name, "%s", e.msg) : cli_fail(&e);
+    }
+    if (help) {
+        op_help(stdout, op);
+        op_args_free(&a);
+        return CLI_OK;
+    }
+    if ((op->flags & OP_OUT_REQ) && !op_has(&a, "output") && !op_flag(&a, "json")) {
+        op_args_free(&a);
+        return cli_usage(name, "no output given (-o OUT.png, -o - for the terminal, or --json)");
+    }
+    OpIn in;
+    int rc = cli_op_load(&a, &in);
+    if (rc) {
+        op_args_free(&a);
+        return rc;
+    }
+    int repeat = op_has(&a, "repeat") ? (int)op_int(&a, "repeat") : 1;
+    double *t = calloc((size_t)repeat, sizeof *t);
+    OpResult res;
+    op_result_init(&res);
+    if (!t) {
+        rc = CLI_ERROR;
+        fprintf(stderr, "anamica: out of memory\n");
+    }
+    for (int r = 0; t && r < repeat; r++) {
+        op_result_free(&res);
+        double t0 = now();
+        if (op->run(&res, &a, &in, NULL, &e)) {
+            rc = cli_fail(&e);
+            break;
+        }
+        t[r] = now() - t0;
+    }
+    if (rc == CLI_OK) {
+        qsort(t, (size_t)repeat, sizeof *t, cmp_dbl);
+        res.seconds = t[repeat / 2];
+        rc = cli_op_emit(&a, &res, repeat, in.threads);
+    }
+    free(t);
+    op_result_free(&res);
+    cli_op_in_free(&in);
+    op_args_free(&a);
+    return rc;
+}

@@ -1,0 +1,94 @@
+/* op_fmt.c - arguments back to a command line (the journal): what was given,
+ * quoted for sh, so that the line replays to the same arguments. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "op.h"
+
+static void
+put(char *buf, size_t len, size_t *n, const char *s)
+{
+    size_t k = strlen(s);
+    if (*n + k + 1 <= len) {
+        memcpy(buf + *n, s, k + 1);
+    }
+    *n += k; /* past len: the caller sees the overflow */
+}
+
+void
+op_quote(char *buf, size_t len, size_t *n, const char *s)
+{
+    bool plain = s[0] != '\0';
+    for (const char *c = s; *c; c++) {
+        if (!strchr("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_@%+=:,./-",
+                    *c)) {
+            plain = false;
+        }
+    }
+    if (plain) {
+        put(buf, len, n, s);
+        return;
+    }
+    put(buf, len, n, "'");
+    for (const char *c = s; *c; c++) {
+        char one[2] = { *c, '\0' };
+        put(buf, len, n, *c == '\'' ? "'\\''" : one);
+    }
+    put(buf, len, n, "'");
+}
+
+char *
+op_format(const OpArgs *a, Err *e)
+{
+    size_t len = 256;
+    for (int i = 0; i < a->n; i++) {
+        len += (a->val[i].text ? strlen(a->val[i].text) * 4 : 0) + 80;
+    }
+    for (int i = 0; i < a->n_pos; i++) {
+        len += strlen(a->pos[i]) * 4 + 4;
+    }
+    char *buf = malloc(len);
+    if (!buf) {
+        err_set(e, ERR_NOMEM, "out of memory");
+        return NULL;
+    }
+    size_t n = 0;
+    char name[80];
+    put(buf, len, &n, "anamica ");
+    put(buf, len, &n, op_cli_name(a->op, name, sizeof name));
+    for (int i = 0; i < a->n_pos; i++) {
+        put(buf, len, &n, " ");
+        /* an argument that starts with '-' would read as an option */
+        if (a->pos[i][0] == '-' && a->pos[i][1]) {
+            put(buf, len, &n, "./");
+        }
+        op_quote(buf, len, &n, a->pos[i]);
+    }
+    for (int i = 0; i < a->n; i++) {
+        const OpField *f = a->f[i];
+        const OpVal *v = &a->val[i];
+        if (!v->set || (f->flags & OPF_NOFMT)) {
+            continue;
+        }
+        if (f->kind == OPF_FLAG) {
+            if (v->num != 0) {
+                put(buf, len, &n, " --");
+                put(buf, len, &n, f->name);
+            }
+            continue;
+        }
+        if (f->short_opt) {
+            snprintf(name, sizeof name, " -%c ", f->short_opt);
+        } else {
+            snprintf(name, sizeof name, " --%s ", f->name);
+        }
+        put(buf, len, &n, name);
+        op_quote(buf, len, &n, v->text);
+    }
+    if (n >= len) {
+        free(buf);
+        err_set(e, ERR_RANGE, "the command line is too long");
+        return NULL;
+    }
+    return buf;
+}
