@@ -6,7 +6,6 @@
 #include <unistd.h>
 
 #include "../alg/pctl.h"
-#include "../io/meshio.h"
 #include "cli.h"
 #include "cli_op.h"
 
@@ -161,7 +160,7 @@ emit_image(const OpArgs *a, const OpResult *res, int repeat, int threads)
                 im->w, im->h, im->spacing[0], im->spacing[1], isfinite(mn) ? mn : 0,
                 isfinite(mx) ? mx : 0, lo, hi, threads, repeat, res->seconds);
         json_measures(fp, res, true);
-        fprintf(fp, "}\n");
+        fprintf(fp, "%s%s}\n", res->json ? ", " : "", res->json ? res->json : "");
     }
     return CLI_OK;
 }
@@ -181,20 +180,23 @@ cli_op_emit(const OpArgs *a, const OpResult *res, int repeat, int threads)
         }
         break;
     case OPR_MESH:
-        if (out && meshio_write(out, &res->mesh, &e)) {
-            return cli_fail(&e);
-        }
-        break;
+        return cli_emit_mesh(a, res);
+    case OPR_PLOT:
+        return cli_emit_plot(a, res);
     default:
         break;
     }
-    if (res->kind == OPR_IMAGE) {
-        return CLI_OK;
-    }
+    return cli_emit_measures(a, res);
+}
+
+int
+cli_emit_measures(const OpArgs *a, const OpResult *res)
+{
     if (op_flag(a, "json")) {
         printf("{\"op\": \"%s\"", a->op->name);
         json_measures(stdout, res, true);
-        printf(", \"seconds\": %.9f}\n", res->seconds);
+        printf(", \"seconds\": %.9f%s%s}\n", res->seconds, res->json ? ", " : "",
+               res->json ? res->json : "");
     } else {
         if (res->text) {
             fputs(res->text, stdout);

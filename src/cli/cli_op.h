@@ -13,6 +13,12 @@ int cli_op_load(const OpArgs *a, OpIn *in);
 void cli_op_in_free(OpIn *in);
 /* Writes res as the command line does (-o, --json). */
 int cli_op_emit(const OpArgs *a, const OpResult *res, int repeat, int threads);
+/* The writers of the result kinds with files of their own: meshes
+ * (cli_mesh.c) and plots (cli_plot.c). */
+int cli_emit_mesh(const OpArgs *a, const OpResult *res);
+int cli_emit_plot(const OpArgs *a, const OpResult *res);
+/* The generic --json / text output of measures (res->m, res->json, res->text). */
+int cli_emit_measures(const OpArgs *a, const OpResult *res);
 /* Worker threads: --threads, else the cores of this machine. */
 int cli_op_threads(const OpArgs *a);
 

@@ -134,6 +134,7 @@ typedef struct OpResult {
     OpMeasure m[OP_MAX_MEASURES];
     int n_m;
     char *text;          /* TEXT (owned), or a summary line for the viewer */
+    char *json;          /* extra JSON members for --json: "\"k\": [1, 2], ..." (owned) */
     char title[96];      /* what the result window is called */
     double window[2];    /* IMAGE: the display window (lo < hi), from the run */
     double seconds;      /* the run alone (median with --repeat) */

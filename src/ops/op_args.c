@@ -491,6 +491,7 @@ op_result_free(OpResult *r)
     free(r->y);
     free(r->y2);
     free(r->text);
+    free(r->json);
     op_result_init(r);
 }
 
