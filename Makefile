@@ -1,7 +1,8 @@
 # anamica - terminal viewer and measuring tool for 3-D medical scans.
 #   make            build build/anamica
 #   make run        install missing Debian packages, build, start on the sample
-#   make check      build and run every test (last line: "N passed, N failed")
+#   make check      install the missing Debian packages the tests use, build,
+#                   and run every test (last line: "N passed, N failed")
 #   make sanitize   the tests under AddressSanitizer + UndefinedBehaviorSanitizer
 #   make bench      benchmarks against peers (never part of check)
 #   make install PREFIX=/usr/local
@@ -52,7 +53,7 @@ BIN  = $(BUILD)/anamica
 TBIN = $(BUILD)/tests/run
 LIBA = $(BUILD)/libanamica.a
 
-.PHONY: all run check sanitize bench install clean deps check-deps lint tests
+.PHONY: all run check sanitize bench install clean deps deps-test check-deps lint tests
 all: $(BIN)
 
 $(BUILD)/%.o: %.c
@@ -77,11 +78,13 @@ $(BUILD)/cli/cli_cmds.inc: $(CLI_SRC) Makefile
 	@sed -n 's/^CLI_COMMAND(\([a-z_0-9]*\), *\(".*"\))$$/CLI_CMD(\1, \2)/p' \
 	    $(filter src/cli/cmd_%.c,$(CLI_SRC)) > $@.tmp && mv $@.tmp $@
 
-# The operation registry comes from the OP_DECLARE(name) lines of src/ops/op_*.c.
+# The operation registry comes from the OP_DECLARE(name) (and OP_ACTION) lines
+# of src/ops/op_*.c.
 OPS_SRC = $(sort $(wildcard src/ops/op_*.c))
 $(BUILD)/ops/ops.inc: $(OPS_SRC) Makefile
 	@mkdir -p $(dir $@)
-	@sed -n 's/^OP_DECLARE(\([a-z_0-9]*\)).*$$/OP_ENTRY(\1)/p' $(OPS_SRC) > $@.tmp && mv $@.tmp $@
+	@sed -n 's/^OP_\(DECLARE\|ACTION\|ACTION_F\)(\([a-z_0-9]*\)[,)].*$$/OP_ENTRY(\2)/p' \
+	    $(OPS_SRC) > $@.tmp && mv $@.tmp $@
 
 $(BUILD)/src/ops/op_table.o: $(BUILD)/ops/ops.inc
 $(BUILD)/src/ops/op_table.o: CPPFLAGS += -I$(BUILD)/ops
@@ -98,7 +101,10 @@ $(TBIN): $(TEST_OBJ) $(LIBA)
 
 tests: $(BIN) $(TBIN)
 
-check: tests
+# Like `make run`: the packages first (.ci/deps test), then the build, so that
+# the lazy PKG_CFLAGS see the -dev packages it may have installed.
+check: deps-test
+	@$(MAKE) --no-print-directory tests
 	@sh tests/check.sh $(BUILD)
 
 sanitize:
@@ -115,6 +121,9 @@ bench: $(BIN) $(BENCH_BIN)
 
 deps:
 	@sh .ci/deps build
+
+deps-test:
+	@sh .ci/deps test
 
 run: deps
 	@$(MAKE) --no-print-directory all

@@ -188,7 +188,7 @@ typedef struct Op {
 
 /* ---- the registry (src/ops/op_table.c, generated from OP_DECLARE lines) ---- */
 
-#define OP_DECLARE(name) const Op op_##name
+#define OP_DECLARE(name) const Op opdecl_##name
 
 extern const Op *const op_table[];
 extern const int op_table_n;

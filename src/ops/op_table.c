@@ -5,12 +5,12 @@
 
 #include "op.h"
 
-#define OP_ENTRY(name) extern const Op op_##name;
+#define OP_ENTRY(name) extern const Op opdecl_##name;
 #include "ops.inc"
 #undef OP_ENTRY
 
 const Op *const op_table[] = {
-#define OP_ENTRY(name) &op_##name,
+#define OP_ENTRY(name) &opdecl_##name,
 #include "ops.inc"
 #undef OP_ENTRY
 };

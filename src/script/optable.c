@@ -1,4 +1,12 @@
-/* optable.c - the operations, their fields, ranges, defaults and help (data only). */
+/* optable.c - the menu scripts' view of the operation table (src/ops): each
+ * Op becomes a MenuOp with the fields a dialog may show (command-line-only
+ * fields left out).  The legacy list below holds the operations not yet moved
+ * to src/ops; an entry there is used only while no Op has its name. */
+#include <pthread.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../ops/op.h"
 #include "optable.h"
 
 #define N(a) ((int)(sizeof a / sizeof a[0]))
@@ -138,7 +146,7 @@ static const MenuOpField f_render[] = {
     NUM("elevation", -90, 90, false, "0", "tilt up or down (degrees)"),
 };
 
-const MenuOp optable_ops[] = {
+static const MenuOp legacy_ops[] = {
     { "open", "open a scan in a new set of slice views", f_open, N(f_open) },
     { "save_png", "save the current window's image as PNG", f_save_png, N(f_save_png) },
     { "convert", "write the loaded volume in another format", f_convert, N(f_convert) },
@@ -204,4 +212,75 @@ const MenuOp optable_ops[] = {
     { "win_move", "move the focused window one place on in the tiling", NULL, 0 },
 };
 
-const int optable_n_ops = N(optable_ops);
+
+static OpTable table;
+static pthread_once_t table_once = PTHREAD_ONCE_INIT;
+
+static MenuFieldKind
+menu_kind(OpFieldKind k)
+{
+    switch (k) {
+    case OPF_NUMBER:
+    case OPF_INTEGER:
+        return MENU_FIELD_NUMBER;
+    case OPF_CHOICE:
+    case OPF_FLAG:
+        return MENU_FIELD_CHOICE;
+    case OPF_POINT:
+        return MENU_FIELD_POINT;
+    case OPF_ROI:
+        return MENU_FIELD_ROI;
+    case OPF_PATH:
+        return MENU_FIELD_FILE;
+    default:
+        return MENU_FIELD_TEXT;
+    }
+}
+
+static void
+table_build(void)
+{
+    int cap = op_table_n + N(legacy_ops);
+    MenuOp *ops = calloc((size_t)cap, sizeof *ops);
+    if (!ops) {
+        return; /* no table: every menu script fails to check, with a message */
+    }
+    int n = 0;
+    for (int i = 0; i < op_table_n; i++) {
+        const Op *op = op_table[i];
+        MenuOpField *f = calloc((size_t)op->n_fields + 1, sizeof *f);
+        int nf = 0;
+        for (int k = 0; f && k < op->n_fields; k++) {
+            const OpField *of = &op->fields[k];
+            if (of->flags & OPF_CLI) {
+                continue;
+            }
+            bool flag = of->kind == OPF_FLAG;
+            f[nf++] = (MenuOpField){
+                .name = of->name,
+                .kind = menu_kind(of->kind),
+                .min = of->min,
+                .max = of->max,
+                .integer = of->kind == OPF_INTEGER,
+                .choices = flag ? "no|yes" : of->choices,
+                .def = flag ? "no" : of->def,
+                .help = of->help,
+            };
+        }
+        ops[n++] = (MenuOp){ op->name, op->summary, f, nf };
+    }
+    for (int i = 0; i < N(legacy_ops); i++) {
+        if (!op_find(legacy_ops[i].name)) {
+            ops[n++] = legacy_ops[i];
+        }
+    }
+    table.ops = ops;
+    table.n = n;
+}
+
+const OpTable *
+optable_get(void)
+{
+    pthread_once(&table_once, table_build);
+    return &table;
+}

@@ -1,8 +1,8 @@
 /* optable.h - anamica's table of operations: the single source for menus,
  * dialog forms, key bindings, command-line options and help.
  *
- * Layer: script (data only; no code runs here and nothing links against the
- * algorithms).  Each MenuOp (menu.h) is one thing a user can do: its name is
+ * Layer: script, over ops (src/ops/op.h is the one table; this gives it the
+ * shape menu.c checks scripts against).  Each MenuOp (menu.h) is one thing a user can do: its name is
  * the CLI subcommand where one exists (filter, calc, slice, ...) and each
  * field's name is that command's option without "--", so a menu item, a form
  * and a command line say the same thing in the same words; UI-only
@@ -17,7 +17,14 @@
 
 #include "menu.h"
 
-extern const MenuOp optable_ops[];
-extern const int optable_n_ops;
+typedef struct OpTable {
+    const MenuOp *ops;
+    int n;
+} OpTable;
+
+/* Built once, on first use, from src/ops' table; never freed. */
+const OpTable *optable_get(void);
+#define optable_ops (optable_get()->ops)
+#define optable_n_ops (optable_get()->n)
 
 #endif
