@@ -24,7 +24,10 @@ has() {
 }
 
 expect 0 "$A" iso --help
-has "$T/out" "usage: anamica iso FILE --level L"
+has "$T/out" "usage: anamica iso IN"
+for f in --level --box --step --mesh --render --az --el --size --json --repeat --threads; do
+    has "$T/out" "$f "
+done
 # a sphere phantom: closed, genus 0, one component, area and volume near 4 pi R^2, 4/3 pi R^3
 expect 0 "$A" phantom sphere --size 48 -o "$T/sph.nii"
 expect 0 "$A" iso "$T/sph.nii" --level 0 --json --mesh "$T/sph.ply"
@@ -56,9 +59,17 @@ has "$T/out" "closed, manifold, consistently oriented"
 # level outside the range: an empty mesh, not an error
 expect 0 "$A" iso "$T/sph.nii" --level 1000 --json
 has "$T/out" '"triangles": 0'
-# usage and input errors
-expect 2 "$A" iso "$T/sph.nii"
-has "$T/err" "level L is required"
+# no level: the default rule (src/alg iso_level_auto), the one the viewer uses
+expect 0 "$A" iso "$T/sph.nii" --json
+has "$T/out" '"level": -5.00278561,'
+has "$T/out" '"closed": true'
+# usage and input errors; values beyond a field's range name the option
+expect 2 "$A" iso "$T/sph.nii" --step 17
+has "$T/err" "step"
+expect 2 "$A" iso "$T/sph.nii" --el 91 --render "$T/x.png"
+has "$T/err" "el"
+expect 2 "$A" iso "$T/sph.nii" --level 0 --size 0x10 --render "$T/x.png"
+has "$T/err" "size"
 expect 2 "$A" iso "$T/sph.nii" --level abc
 expect 2 "$A" iso "$T/sph.nii" --level 0 --box 1:2,3
 expect 2 "$A" iso "$T/sph.nii" --level 0 --step 0

@@ -42,6 +42,13 @@ typedef struct CutOpts {
     int threads;           /* 0 = all cores */
 } CutOpts;
 
+/* The default view of a cut-out picture: from the front-left and a little
+ * above, so that a cut face (front, +y) and the surface around it both show;
+ * and its size.  The default level is iso_level_auto's (the skin). */
+#define CUTOUT_VIEW_AZ 30
+#define CUTOUT_VIEW_EL 15
+#define CUTOUT_VIEW_SIZE "800x600"
+
 /* mode CUT, level 0, plane through the origin facing +y, view_default. */
 void cutout_opts_default(CutOpts *o);
 

@@ -16,6 +16,7 @@
  * number of threads.
  */
 #include "iso.h"
+#include "pctl.h"
 
 #include <math.h>
 #include <pthread.h>
@@ -83,6 +84,21 @@ iso_opts_default(IsoOpts *o)
 {
     memset(o, 0, sizeof *o);
     o->step = 1;
+}
+
+int
+iso_level_auto(Vol *v, double *level, Err *e)
+{
+    double lo, hi;
+    if (!vol_values(v, e)) {
+        return e ? e->code : ERR_NOMEM;
+    }
+    int rc = pctl_vol(v, 30, 99, &lo, &hi, e);
+    if (rc) {
+        return rc;
+    }
+    *level = lo + 0.25 * (hi - lo);
+    return ERR_OK;
 }
 
 static inline size_t

@@ -41,6 +41,13 @@ typedef struct IsoOpts {
 /* level 0, whole volume, step 1, all cores. */
 void iso_opts_default(IsoOpts *o);
 
+/* The default isovalue when none is given ("from the histogram"): a quarter
+ * of the way from the 30th to the 99th percentile of the values, between the
+ * background and the bright tissue (a skin-like value on CT and MR).  The
+ * viewer and the command line both take it from here, so they agree. */
+#define ISO_LEVEL_RULE "a quarter of the way from the 30th to the 99th percentile"
+int iso_level_auto(Vol *v, double *level, Err *e);
+
 /* out inited by the caller (mesh_init); on error it is left empty.  A level
  * outside the values gives an empty mesh (not an error); so does a box with
  * fewer than 2 samples along an axis.  Errors: ERR_RANGE (level not finite,
