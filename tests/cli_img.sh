@@ -92,6 +92,26 @@ has "$T/out" '"top": "R"'
 expect 0 "$A" rotate $S/ch2.nii.gz --quarter-turns 6 -o "$T/r.png" --json
 has "$T/out" '"quarter_turns": 2'
 expect 2 "$A" rotate $S/ch2.nii.gz --quarter-turns 1.5 -o "$T/r.png"
+expect 0 "$A" rotate $S/ch2.nii.gz -o "$T/r.png" --json     # the default: one quarter turn
+has "$T/out" '"quarter_turns": 1'
+
+# each op's --help names its fields; a value beyond a field's range exits 2 naming it
+help_names() {
+    c=$1; shift
+    expect 0 "$A" $c --help
+    for f in "$@"; do has "$T/out" "--$f"; done
+}
+help_names equalize range window repeat
+help_names zoom size window repeat
+help_names rotate quarter-turns window repeat no-labels
+expect 2 "$A" equalize $S/CT_small.dcm --range 0:1e31 --json
+has "$T/err" "--range '0:1e31' is out of range"
+expect 2 "$A" zoom $S/CT_small.dcm --size 70000x10 --json
+has "$T/err" "--size '70000x10' is not WxH with sides 1 .. 65535"
+expect 2 "$A" rotate $S/ch2.nii.gz --quarter-turns 1001 --json
+has "$T/err" "--quarter-turns '1001' is out of range"
+expect 2 "$A" zoom $S/CT_small.dcm --size 10x10 --repeat 0 --json
+has "$T/err" "--repeat"
 
 # probe
 expect 0 "$A" probe $S/CT_small.dcm --at 64,64 --json
