@@ -102,7 +102,8 @@ expect 2 "$A" window $CT -o "$T/x.png"
 # --- roi ---
 expect 0 "$A" roi --help
 expect 0 "$A" roi $CT --rect 10,20,19,24 --crop -o "$T/rc.png" --json
-has "$T/out" '"pixels": 50, "box": [10, 20, 19, 24], "width": 10, "height": 5'
+has "$T/out" '"width": 10, "height": 5'
+has "$T/out" '"pixels": 50, "box": [10, 20, 19, 24]'
 [ "$(png_size "$T/rc.png")" = "10 5" ] && ok || bad "roi crop png size $(png_size "$T/rc.png")"
 expect 0 "$A" roi $CT --circle 64,64,2 -o "$T/c.png" --json
 has "$T/out" '"pixels": 13'
@@ -130,6 +131,41 @@ expect 2 "$A" roi $CT --rect 1,2,3,4 --circle 1,1,1 -o "$T/x.png"
 has "$T/err" "give one ROI"
 expect 2 "$A" roi $CT -o "$T/x.png"
 has "$T/err" "no ROI given"
+# --region SHAPE:NUMBERS, the spelling the viewer's journal writes, gives the same
+expect 0 "$A" roi $CT --region rect:10,20,19,24 --crop -o "$T/rc2.png" --json
+has "$T/out" '"pixels": 50, "box": [10, 20, 19, 24]'
+cmp -s "$T/rc.png" "$T/rc2.png" && ok || bad "roi --region rect differs from --rect"
+expect 0 "$A" roi $CT --region circle:64,64,2 --shape circle -o "$T/c.png" --json
+has "$T/out" '"pixels": 13'
+expect 0 "$A" roi $CT --region poly:0,0,4,0,4,4,0,4 --crop -o "$T/p.mha" --json
+has "$T/out" '"pixels": 16, "box": [0, 0, 3, 3]'
+expect 2 "$A" roi $CT --region circle:64,64,2 --shape rect -o "$T/x.png"
+has "$T/err" "--shape rect but --region is a circle"
+expect 2 "$A" roi $CT --region rect:1,2,3 -o "$T/x.png"
+has "$T/err" "--region rect takes X0,Y0,X1,Y1"
+expect 2 "$A" roi $CT --region star:1,2,3 -o "$T/x.png"
+has "$T/err" "--region 'star:1,2,3' is not SHAPE:NUMBERS"
+expect 2 "$A" roi $CT --region rect:1,2,3,4 --rect 1,2,3,4 -o "$T/x.png"
+has "$T/err" "give one ROI"
+expect 2 "$A" roi $CT --rect 1,2,3,4 --outside no -o "$T/x.png"   # a flag takes no value
+
+# each op's --help names its fields; a value beyond a field's range exits 2 naming it
+help_names() {
+    c=$1; shift
+    expect 0 "$A" $c --help
+    for f in "$@"; do has "$T/out" "--$f"; done
+}
+help_names calc expr axis index window repeat output
+help_names window range outside output repeat
+help_names roi region shape rect poly circle bspline outside crop window
+expect 2 "$A" window $CT --range 0:1e31 -o "$T/x.png"
+has "$T/err" "--range '0:1e31' is out of range"
+expect 2 "$A" roi $S/stent.nii.gz --index 70000 --rect 1,2,3,4 -o "$T/x.png"
+has "$T/err" "--index '70000' is out of range"
+expect 2 "$A" calc 'b = a' a=$S/stent.nii.gz --index 70000 -o "$T/x.png"
+has "$T/err" "--index '70000' is out of range"
+expect 2 "$A" calc 'b = a' a=$CT --repeat 100001 -o "$T/x.png"
+has "$T/err" "--repeat '100001' is out of range"
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
