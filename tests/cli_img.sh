@@ -125,31 +125,64 @@ expect 2 "$A" probe $S/CT_small.dcm --at 3 --json
 
 # profile
 expect 0 "$A" profile $S/CT_small.dcm --from 10,64 --to 118,64 --json
-has "$T/out" '"unit": "mm", "length": 71.438544, "samples": 109'
+has "$T/out" '"length": 71.438544'
+has "$T/out" '"samples": 109'
+has "$T/out" '"unit": "mm"'
 expect 0 "$A" profile $S/CT_small.dcm --from -5,64 --to 10,64 --samples 4 --json
-has "$T/out" '"value": \[null'
+has "$T/out" '"y": \[null'
 expect 0 "$A" profile $S/CT_small.dcm --from 10,64 --to 118,64 -o "$T/p.png"
 [ "$(png_size "$T/p.png")" = "480 320" ] && ok || bad "profile plot size"
 expect 0 "$A" profile $S/CT_small.dcm --from 10,64 --to 118,64 --plot-size 240x160 -o "$T/p.png"
 [ "$(png_size "$T/p.png")" = "240 160" ] && ok || bad "profile small plot size"
 expect 0 "$A" profile $S/CT_small.dcm --from 10,64 --to 20,64
-has "$T/out" "# distance (mm) x y value"
+has "$T/out" "# x y (x: distance (mm); y: intensity)"
 expect 2 "$A" profile $S/CT_small.dcm --from 10 --to 20,64
 expect 1 "$A" profile $S/CT_small.dcm --from 10,64 --to 20,64 --plot-size 50x20 -o "$T/p.png"
 
 # hist
 expect 0 "$A" hist $S/CT_small.dcm --bins 8 --json
-has "$T/out" '"bins": 8, "range": \[-896, 1167\], "pixels": 16384'
+has "$T/out" '"bins": 8, "pixels": 16384'
+has "$T/out" '"range": \[-896, 1167\]'
 expect 0 "$A" hist $S/CT_small.dcm --bins 4 --range -1000:1000 --rect 0,0,9,9 --json
 has "$T/out" '"pixels": 100'
 expect 0 "$A" hist $S/ch2.nii.gz --bins 256 --log -o "$T/h.png"
 is_png "$T/h.png"
 expect 0 "$A" hist $S/CT_small.dcm
-has "$T/out" "# bin_lo bin_hi count"
+has "$T/out" "# bin_lo bin_hi y (x: intensity; y: pixels)"
 expect 1 "$A" hist $S/CT_small.dcm --rect 200,200,300,300 --json
+has "$T/err" "outside the 128x128 image"
 expect 2 "$A" hist $S/CT_small.dcm --bins 0 --json
 expect 2 "$A" hist $S/CT_small.dcm --range 5:1 --json
 expect 2 "$A" hist $S/CT_small.dcm -o "$T/h.txt"
+
+# each field in --help; a value beyond a field's range exits 2 naming the option
+helps() {
+    c=$1; shift
+    expect 0 "$A" $c --help
+    for f in "$@"; do has "$T/out" "$f "; done
+}
+helps probe --at
+helps profile --from --to --samples --plot-size
+helps hist --bins --range --rect --log --plot-size
+expect 2 "$A" probe $S/CT_small.dcm --at 70000,1
+has "$T/err" "--at"
+expect 2 "$A" probe $S/CT_small.dcm --at 1.5,2
+has "$T/err" "--at"
+expect 2 "$A" profile $S/CT_small.dcm --from 10,64 --to 2e6,64
+has "$T/err" "--to"
+expect 2 "$A" profile $S/CT_small.dcm --from 10,64 --to 20,64 --samples 1
+has "$T/err" "--samples"
+expect 2 "$A" hist $S/CT_small.dcm --bins 2000000
+has "$T/err" "--bins"
+expect 2 "$A" hist $S/CT_small.dcm --range 0:1e31
+has "$T/err" "--range"
+expect 2 "$A" hist $S/CT_small.dcm --rect 1,2,3
+has "$T/err" "--rect"
+expect 2 "$A" profile $S/CT_small.dcm --from 10,64 --to 20,64 --plot-size 20 -o "$T/p.png"
+has "$T/err" "--plot-size"
+# the text columns hold the values of --json
+expect 0 "$A" hist $S/CT_small.dcm --bins 2 --range 0:2000
+has "$T/out" "^0 1000 "
 
 for c in filter equalize zoom rotate probe profile hist; do
     expect 0 "$A" $c --help
