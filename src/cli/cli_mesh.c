@@ -111,7 +111,7 @@ cli_emit_mesh(const OpArgs *a, const OpResult *res)
             hi = res->window[1];
         }
         if (out) {
-            rc = cli_img_write(out, res->img, lo, hi, true);
+            rc = cli_img_write(out, res->img, lo, hi, !op_flag(a, "no-labels"));
         }
     } else if (out && meshio_write(out, &res->mesh, &e)) {
         rc = cli_fail(&e);
