@@ -22,11 +22,22 @@ has() {
     if grep -q -- "$2" "$1"; then ok; else bad "$1 lacks '$2': $(head -c 300 "$1")"; fi
 }
 expect 0 "$A" render --help
-has "$T/out" "usage: anamica render FILE --mode surface|transparent|mip"
+has "$T/out" "usage: anamica render IN"
+# --help names every field of both operations (from the table)
+for f in mode preset level width window view az el roll zoom perspective size step max-error \
+    preview cut no-shade depth rehearse entry target cut-size steps show-step delay play \
+    output json repeat threads; do
+    has "$T/out" "--$f"
+done
+expect 0 "$A" rehearse --help
+for f in entry target cut-size steps show-step delay play mode preset level window size cut \
+    output json threads; do
+    has "$T/out" "--$f"
+done
 expect 0 "$A" phantom sphere --size 32 -o "$T/sph.nii"
 expect 0 "$A" render "$T/sph.nii" --mode surface --level 0 --size 40x30 --json --repeat 3 \
     -o "$T/s.png"
-has "$T/out" '"w": 40, "h": 30'
+has "$T/out" '"width": 40, "height": 30'
 has "$T/out" '"repeat": 3'
 expect 0 "$A" render "$T/sph.nii" --mode mip --size 33x33 --depth "$T/d.png" -o "$T/m.png"
 [ -s "$T/m.png" ] && [ -s "$T/d.png" ] && ok || bad "mip outputs missing"
@@ -162,9 +173,44 @@ expect 0 "$A" render "$T/sph.nii" --mode surface --level 0 --size 64x64 --max-er
 s3=$(sed -n 's/.*"step_mm": \([0-9.e+-]*\).*/\1/p' "$T/out")
 awk -v a="$s2" -v b="$s3" -v e="$e2" 'BEGIN { exit !(b + 0 < a + 0 && e + 0 <= 2) }' && ok ||
     bad "--max-error 0.3 gave step $s3, not below the step $s2 of 2 (estimate $e2)"
-expect 0 "$A" render "$T/sph.nii" --mode mip --size 48x48 --max-error 1 -o "$T/e4.png"
-has "$T/out" "estimated error"
+expect 0 "$A" render "$T/sph.nii" --mode mip --size 48x48 --max-error 1 --json -o "$T/e4.png"
+has "$T/out" '"error_estimate": '
+has "$T/out" '"error_curve": \[\['
 expect 2 "$A" render "$T/sph.nii" --mode mip --max-error 0 -o "$T/x.png"
 expect 2 "$A" render "$T/sph.nii" --mode mip --max-error 1 --step 0.5 -o "$T/x.png"
+# values beyond a field's range: exit 2, naming the option
+for bad in "--steps 0" "--steps 1001" "--delay -1" "--el 91" "--zoom 0" "--preview 65" \
+    "--width 0" "--step 0" "--max-error 256" "--threads 65"; do
+    expect 2 "$A" render "$T/sph.nii" --rehearse --entry 0,-15,0 --target 0,0,0 $bad -o "$T/x"
+    has "$T/err" "${bad%% *}"
+done
+for bad in "--steps 0" "--show-step 0" "--delay 65536" "--az 361"; do
+    expect 2 "$A" rehearse "$T/sph.nii" --entry 0,-15,0 --target 0,0,0 $bad -o "$T/x"
+    has "$T/err" "${bad%% *}"
+done
+expect 2 "$A" render "$T/sph.nii" --mode surface --size 0x10 -o "$T/x.png"
+has "$T/err" "--size"
+expect 2 "$A" rehearse "$T/sph.nii" --entry 0,-15,0 --target 0,0,0 --cut-size 6 -o "$T/x"
+has "$T/err" "--cut-size"
+expect 2 "$A" rehearse "$T/sph.nii" --entry 0,-15,0 --target 0,0,0 --steps 3 --show-step 4 \
+    -o "$T/x.png"
+# one step alone (what the viewer shows): the same picture as that numbered frame
+expect 0 "$A" rehearse "$T/sph.nii" --level 0 --entry 0,-15,0 --target 0,0,0 --cut-size 6x6 \
+    --steps 3 --show-step 3 --size 24x24 -o "$T/r3.png"
+cmp -s "$T/r3.png" "$T/r_003.png" 2>/dev/null || /usr/bin/python3 -c "
+import sys, zlib, struct
+def px(p):
+    b = open(p, 'rb').read(); p, d = 8, b''
+    while p < len(b):
+        n, t = struct.unpack('>I4s', b[p:p + 8])
+        d += b[p + 8:p + 8 + n] if t == b'IDAT' else b''
+        p += 12 + n
+    return zlib.decompress(d)
+sys.exit(px(sys.argv[1]) != px(sys.argv[2]))" "$T/r3.png" "$T/r_003.png" && ok \
+    || bad "--show-step 3 differs from frame 3"
+# several cut blocks joined by ';'
+expect 0 "$A" render "$T/sph.nii" --mode surface --level 0 --cut "0:15,0:31,0:31;16:31,0:8,0:8" \
+    --json -o "$T/c2.png"
+has "$T/out" '"cuts": 2'
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

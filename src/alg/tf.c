@@ -232,3 +232,66 @@ tf_may_show(const Tf *tf, double vmin, double vmax, double gmax)
     }
     return false;
 }
+
+bool
+tf_is_ct(double vmin)
+{
+    return isfinite(vmin) && vmin < -500;
+}
+
+int
+tf_from_spec(Tf *tf, const TfSpec *s, double vmin, double vmax, Err *e)
+{
+    static const float rgb[3] = { 230, 210, 190 };
+    double lo = isfinite(vmin) ? vmin : 0, hi = isfinite(vmax) && vmax > lo ? vmax : lo + 1;
+    if (s->preset) {
+        int rc = tf_preset(tf, s->preset, tf_is_ct(vmin), vmin, vmax, e);
+        if (rc) {
+            return rc;
+        }
+        if (s->mode >= 0 && (TfMode)s->mode != tf->mode) {
+            tf->mode = (TfMode)s->mode;
+            if (tf->mode == TF_SURFACE) {
+                int best = 0;
+                for (int i = 0; i < tf->n; i++) {
+                    best = tf->t[i].opacity > tf->t[best].opacity ? i : best;
+                }
+                tf->t[0] = tf->t[best];
+                tf->t[0].opacity = 1;
+                tf->t[0].width = 1.5;
+                tf->n = 1;
+            }
+        }
+    } else if (s->mode == TF_SURFACE) {
+        tf_surface(tf, s->has_level ? s->level : lo + 0.16 * (hi - lo), s->width > 0 ?
+                   s->width : 1.5, 1.0, rgb);
+        tf->lo = lo;
+        tf->hi = hi;
+    } else if (s->mode == TF_TRANSPARENT) {
+        tf_preset(tf, "brain", tf_is_ct(vmin), vmin, vmax, e);
+    } else if (s->mode == TF_MIP) {
+        memset(tf, 0, sizeof *tf);
+        tf->mode = TF_MIP;
+        tf->grad_ref = 1;
+        tf->lo = lo;
+        tf->hi = hi;
+    } else {
+        return err_set(e, ERR_USAGE, "a mode (surface, transparent, mip) or a preset is needed");
+    }
+    if (s->has_level && tf->mode == TF_SURFACE) {
+        tf->t[0].value = s->level;
+        tf->t[0].width = s->width > 0 ? s->width : 1.5;
+    }
+    if (s->has_window) {
+        tf->lo = s->lo;
+        tf->hi = s->hi;
+    }
+    return ERR_OK;
+}
+
+void
+tf_display_window(const Tf *tf, double *lo, double *hi)
+{
+    *lo = tf->mode == TF_MIP ? tf->lo : 0;
+    *hi = tf->mode == TF_MIP ? tf->hi : 255;
+}

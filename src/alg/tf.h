@@ -59,6 +59,35 @@ int tf_preset(Tf *tf, const char *name, bool ct, double vmin, double vmax, Err *
 /* Names of the presets, NULL-terminated. */
 extern const char *const tf_preset_names[];
 
+/* Whether a volume whose smallest value is vmin holds Hounsfield units (air is
+ * about -1000): the presets' CT branch. */
+bool tf_is_ct(double vmin);
+
+/* What a rendering asks for, as the viewer's form and the command line give
+ * it.  The one place a preset, a mode and a level become a Tf:
+ *   preset NULL: the mode's own, surface an isovalue 16% up vmin..vmax (or
+ *     level), transparent the brain preset, mip the window vmin..vmax;
+ *   a preset in another mode: its tissues in that mode; in surface mode the
+ *     most opaque one alone, fully opaque (a surface of several contours of
+ *     low opacity shows nothing clearly);
+ *   has_level (surface): the isovalue and width replace the preset's;
+ *   has_window: lo..hi replace the display window (mip, cut walls). */
+typedef struct TfSpec {
+    const char *preset;    /* "bone", "skin", "vessels", "brain", or NULL */
+    int mode;              /* a TfMode, or -1: the preset's */
+    bool has_level;
+    double level, width;   /* surface: isovalue (scan units), width (mm) */
+    bool has_window;
+    double lo, hi;
+} TfSpec;
+
+/* ERR_USAGE for an unknown preset, or for neither a preset nor a mode. */
+int tf_from_spec(Tf *tf, const TfSpec *s, double vmin, double vmax, Err *e);
+
+/* The display window of a rendering made with tf: 0..255 for RGB (surface,
+ * transparent), tf's lo..hi for mip's scan values. */
+void tf_display_window(const Tf *tf, double *lo, double *hi);
+
 /* One surface tissue: isovalue, width r (mm), opacity, colour (a Tf of mode surface). */
 void tf_surface(Tf *tf, double value, double width, double opacity, const float rgb[3]);
 
