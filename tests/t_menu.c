@@ -1,5 +1,6 @@
 /* Tests of the menu script: structure, every error with line and column,
- * caps, round trips of the shipped scripts, the user-override lookup. */
+ * caps, forms filled from the operation table, includes, round trips of the
+ * shipped scripts, the user-override lookup. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,27 +14,33 @@
 
 /* A small operation table, as the TUI's real one but independent of it. */
 static const MenuOpField tf_open[] = {
-    { "file", MENU_FIELD_FILE, 0, 0, false, NULL, NULL, "the scan" },
+    { .name = "file", .kind = MENU_FIELD_FILE, .help = "the scan" },
 };
 static const MenuOpField tf_filter[] = {
-    { "op", MENU_FIELD_CHOICE, 0, 0, false, "gaussian|sobel|lowpass", "gaussian", "filter" },
-    { "sigma", MENU_FIELD_NUMBER, 0.1, 50, false, NULL, "1", "width" },
-    { "size", MENU_FIELD_NUMBER, 3, 99, true, NULL, "3", "box size" },
+    { .name = "op", .kind = MENU_FIELD_CHOICE, .choices = "gaussian|sobel|lowpass",
+      .def = "gaussian", .help = "filter" },
+    { .name = "sigma", .kind = MENU_FIELD_NUMBER, .min = 0.1, .max = 50, .def = "1.50",
+      .step = 0.1, .help = "width" },
+    { .name = "size", .kind = MENU_FIELD_NUMBER, .min = 3, .max = 99, .integer = true,
+      .def = "3", .help = "box size" },
+    { .name = "amount", .kind = MENU_FIELD_NUMBER, .min = 0, .max = 30, .def = "1",
+      .help = "how much" },   /* no step: a round one near a tenth of the range */
 };
 static const MenuOpField tf_probe[] = {
-    { "at", MENU_FIELD_POINT, 0, 0, false, NULL, NULL, "where" },
+    { .name = "at", .kind = MENU_FIELD_POINT, .help = "where" },
 };
 static const MenuOpField tf_hist[] = {
-    { "region", MENU_FIELD_ROI, 0, 0, false, NULL, NULL, "the region" },
-    { "bins", MENU_FIELD_NUMBER, 2, 4096, true, NULL, "64", "bins" },
+    { .name = "region", .kind = MENU_FIELD_ROI, .help = "the region" },
+    { .name = "bins", .kind = MENU_FIELD_NUMBER, .min = 2, .max = 4096, .integer = true,
+      .def = "64", .help = "bins" },
 };
 static const MenuOpField tf_calc[] = {
-    { "expr", MENU_FIELD_TEXT, 0, 0, false, NULL, "b = a", "expression" },
+    { .name = "expr", .kind = MENU_FIELD_TEXT, .def = "b = a", .help = "expression" },
 };
 static const MenuOp tops[] = {
     { "open", "open", tf_open, 1 },
     { "quit", "quit", NULL, 0 },
-    { "filter", "filter", tf_filter, 3 },
+    { "filter", "filter", tf_filter, 4 },
     { "probe", "probe", tf_probe, 1 },
     { "hist", "hist", tf_hist, 2 },
     { "calc", "calc", tf_calc, 1 },
@@ -45,9 +52,11 @@ static const char good[] =
     "anamica-menu 1\n"
     "# a comment\n"
     "form smooth filter \"Smoothing\"\n"
-    "  number sigma \"Sigma\" min=0.5 max=10 step=0.5 default=2.50\n"
+    "  field sigma \"Sigma\"\n"
+    "  field op \"Filter\"   # a comment\n"
+    "  field amount \"How \\\"much\\\"\"\n"
     "form where probe \"Probe\"\n"
-    "  point at \"Point\" help=\"move and press \\\"Enter\\\"\"\n"
+    "  field at \"Point\"\n"
     "\n"
     "menu f \"File\"\n"
     "  item o \"Open...\" open key ctrl-o\n"
@@ -56,7 +65,7 @@ static const char good[] =
     "menu i \"Image\"\n"
     "  menu f \"Filter\"\n"
     "    menu s \"Smooth\"\n"
-    "      item g \"Gaussian\" filter op=gaussian form smooth\n"
+    "      item g \"Gaussian\" filter form smooth\n"
     "      item b \"Box\" filter op=lowpass size=5\n"
     "    item e \"Sobel\" filter op=sobel\n"
     "  item c \"Calc\" calc expr=\"b = a * 2\"\n"
@@ -114,23 +123,40 @@ good_script_structure(void)
     T_EQ(en[6].parent, 5);
     T_EQ(en[7].depth, 4);   /* items of a level-3 menu */
     T_EQ(en[7].form, 0);
-    T_EQ(en[7].n_args, 1);
-    T_STREQ(en[7].args[0].name, "op");
-    T_STREQ(en[7].args[0].value, "gaussian");
+    T_EQ(en[7].n_args, 0);
+    T_EQ(en[8].n_args, 2);
+    T_STREQ(en[8].args[0].name, "op");
+    T_STREQ(en[8].args[0].value, "lowpass");
     T_STREQ(en[8].args[1].value, "5");
     T_EQ(en[9].parent, 5);
     T_EQ(en[6].next, 9);
     T_STREQ(en[10].args[0].value, "b = a * 2");
     T_STREQ(en[11].args[0].value, "1,2,30,40");
-    /* forms: values resolved, numbers canonical, help from the op table */
+    /* forms: the script's order and labels; kind, range, step, default (in
+     * canonical form), choices and help from the op table */
+    T_EQ(m->forms[0].n_fields, 3);
     const MenuField *fd = &m->forms[0].fields[0];
     T_EQ(fd->kind, MENU_FIELD_NUMBER);
-    T_NEAR(fd->min, 0.5, 0);
-    T_NEAR(fd->max, 10, 0);
-    T_NEAR(fd->step, 0.5, 0);
-    T_STREQ(fd->def, "2.5");
+    T_STREQ(fd->name, "sigma");
+    T_STREQ(fd->label, "Sigma");
+    T_NEAR(fd->min, 0.1, 0);
+    T_NEAR(fd->max, 50, 0);
+    T_NEAR(fd->step, 0.1, 0);
+    T_STREQ(fd->def, "1.5");
     T_STREQ(fd->help, "width");
-    T_STREQ(m->forms[1].fields[0].help, "move and press \"Enter\"");
+    fd = &m->forms[0].fields[1];
+    T_EQ(fd->kind, MENU_FIELD_CHOICE);
+    T_EQ(fd->n_choices, 3);
+    T_CHECK(fd->n_choices == 3 && strcmp(fd->choices[0], "gaussian") == 0 &&
+            strcmp(fd->choices[2], "lowpass") == 0);
+    T_STREQ(fd->def, "gaussian");
+    T_NEAR(fd->min + fd->max + fd->step, 0, 0);
+    fd = &m->forms[0].fields[2];
+    T_STREQ(fd->label, "How \"much\"");
+    T_NEAR(fd->step, 2, 0);   /* 30 / 10 = 3, rounded down to 2 */
+    T_STREQ(m->forms[1].fields[0].help, "where");
+    T_EQ(m->forms[1].fields[0].kind, MENU_FIELD_POINT);
+    T_CHECK(m->forms[1].fields[0].def == NULL);
     /* bindings */
     T_EQ(m->binds[0].ctx, MENU_CTX_IMAGE);
     T_EQ(m->binds[0].key, 'p');
@@ -203,23 +229,35 @@ static const BadCase bad_cases[] = {
       { { 2, 8, "a quoted label expected, found a word" } } },
     { H "menu f\n  item q \"Quit\" quit\n", 1,
       { { 2, 7, "a quoted label expected at the end of the line" } } },
-    /* 25 forms */
-    { H "form s filter \"S\"\n  number sigma \"S\" min=0 max=5 step=9\n" F, 2,
-      { { 3, 24, "min=0 is outside the range 0.1..50" }, { 3, 37, "step=9 must be" } } },
-    { H "form s filter \"S\"\n  choice sigma \"S\"\n" F, 1,
-      { { 3, 3, "field 'sigma' of 'filter' is a number, not a choice" } } },
-    { H "form s filter \"S\"\n  choice op \"Op\" values=sobel,nope default=gaussian\n" F, 2,
-      { { 3, 31, "'nope' is not a choice" }, { 3, 44, "default 'gaussian' is not among" } } },
-    { H "form s filter \"S\"\n  number sigma \"S\" colour=red\n" F, 1,
-      { { 3, 20, "has no attribute 'colour'" } } },
-    { H "form s filter \"S\"\n  number sigma \"S\"\n" "menu f \"File\"\n"
+    /* 25 forms: a field line names a field and a label, nothing more */
+    { H "form s filter \"S\"\n  field sigma \"S\" min=0 max=5 step=9\n" F, 3,
+      { { 3, 19, "'min=' cannot be set here: ranges and defaults come from the operation "
+                 "table" }, { 3, 25, "'max=' cannot" }, { 3, 31, "'step=' cannot" } } },
+    { H "form s filter \"S\"\n  choice op \"S\"\n" F, 1,
+      { { 3, 3, "'choice' field lines are gone: write 'field NAME \"LABEL\"'" } } },
+    { H "form s filter \"S\"\n  field op \"Op\" values=sobel default=sobel help=\"x\"\n" F,
+      3, { { 3, 17, "'values=' cannot be set here" }, { 3, 30, "'default=' cannot" },
+           { 3, 44, "'help=' cannot" } } },
+    { H "form s filter \"S\"\n  field sigma \"S\" colour=red wide\n" F, 2,
+      { { 3, 19, "unexpected name=value 'colour' after the field's label" },
+        { 3, 30, "unexpected a word 'wide'" } } },
+    { H "form s filter \"S\"\n  field sigma \"S\"\n" "menu f \"File\"\n"
         "  item g \"G\" filter sigma=2 form s\n  item h \"H\" quit form s\n"
         "  item k \"K\" filter form nosuch\n", 3,
-      { { 5, 34, "field 'sigma' is both preset here and in form 's'" },
+      { { 5, 34, "field 'sigma' is both preset here and in form 's' (line 3)" },
         { 6, 24, "form 's' is for 'filter', not 'quit'" }, { 7, 26, "no form named 'nosuch'" } } },
-    { H "  number sigma \"S\"\n" F, 1, { { 2, 3, "field outside a form" } } },
+    { H "  field sigma \"S\"\n" F, 1, { { 2, 3, "'field' outside a form" } } },
     { H "form s filter \"S\"\n" F, 1, { { 2, 1, "form 's' has no fields" } } },
-    /* 32 several errors in one script, all reported, in line order */
+    { H "form s filter \"S\"\n  field sigam \"S\"\n  field size \"A\"\n  field size \"B\"\n"
+        "  field op S\n" F, 3,
+      { { 3, 9, "operation 'filter' has no field 'sigam' (did you mean 'sigma'?)" },
+        { 5, 9, "field 'size' is already in this form on line 4" },
+        { 6, 12, "a quoted label expected, found a word" } } },
+    { H "include\n" F "include a b\n  include x\n", 3,
+      { { 2, 8, "a script's file name after 'include' expected at the end of the line" },
+        { 5, 11, "unexpected 'b' after the file name" },
+        { 6, 1, "'include' lines are not indented" } } },
+    /* several errors in one script, all reported, in line order */
     { H "menu f \"File\"\n  item o \"Open\" opne\n  item o \"Again\" quit\n"
         "bind image ctrl-m quit\nbind nowhere x quit\n", 4,
       { { 3, 17, "unknown operation 'opne'" }, { 4, 8, "hot key 'o' is already used" },
@@ -339,6 +377,121 @@ error_cap_long_lines_and_size(void)
     T_EQ(menu_load(&m, t_tmp("menu_absent.menu"), tops, N_TOPS, NULL, &e), ERR_IO);
 }
 
+/* Writes text to t_tmp(name) and gives the path (a static buffer per slot). */
+static const char *
+put(int slot, const char *name, const char *text)
+{
+    static char paths[8][1024];
+    snprintf(paths[slot], sizeof paths[slot], "%s", t_tmp(name));
+    t_write_file(paths[slot], text, strlen(text));
+    return paths[slot];
+}
+
+/* Loads path; returns the errors (caller frees) and the Menu in *m. */
+static int
+load(const char *path, Menu **m, MenuErrors *errs)
+{
+    memset(errs, 0, sizeof *errs);
+    Err e;
+    err_clear(&e);
+    return menu_load(m, path, tops, N_TOPS, errs, &e);
+}
+
+static void
+includes_read_scripts_next_to_the_includer(void)
+{
+    /* a forms-only script is a valid one, to be included */
+    put(0, "inc_forms.menu", H "form smooth filter \"Smoothing\"\n  field sigma \"Sigma\"\n"
+        "menu x \"Extra\"\n  item q \"Quit\" quit key ctrl-q\n");
+    const char *main_path = put(1, "inc_main.menu", H "include inc_forms.menu\n"
+                                "menu f \"File\"\n  item g \"Gauss\" filter form smooth\n"
+                                "bind image g filter form smooth\n");
+    Menu *m = NULL;
+    MenuErrors errs;
+    T_EQ(load(main_path, &m, &errs), ERR_OK);
+    for (int i = 0; i < errs.n; i++) {
+        T_STREQ(errs.v[i].text, "(no error expected)");
+    }
+    menu_errors_free(&errs);
+    T_CHECK(m != NULL);
+    if (m) {
+        T_EQ(m->n_forms, 1);
+        T_EQ(m->n_entries, 4);                 /* Extra, Quit, File, Gauss: in reading order */
+        T_STREQ(m->entries[0].label, "Extra");
+        T_EQ(m->entries[3].form, 0);
+        T_EQ(m->binds[0].form, 0);
+        T_NEAR(m->forms[0].fields[0].max, 50, 0);
+        /* the dump expands the include: it parses alone, to the same menu */
+        size_t len;
+        Err e;
+        char *d = menu_dump(m, &len, &e);
+        T_CHECK(d && strstr(d, "include") == NULL);
+        Menu *b = NULL;
+        T_EQ(menu_parse(&b, d, len, NULL, tops, N_TOPS, NULL, &e), ERR_OK);
+        T_CHECK(b && menu_equal(m, b));
+        menu_free(b);
+        free(d);
+    }
+    menu_free(m);
+
+    /* errors in the included script name it and its lines; a key bound in
+     * both says where the first one is */
+    put(0, "inc_bad.menu", H "form s filter \"S\"\n  field sigma \"S\" max=3\n"
+        "bind image x quit\n");
+    main_path = put(1, "inc_main2.menu", H "include inc_bad.menu\n" F "bind image x jobs\n"
+                    "include inc_nothere.menu\n");
+    T_EQ(load(main_path, &m, &errs), ERR_FORMAT);
+    T_EQ(errs.n, 3);
+    if (errs.n == 3) {
+        char want[1200];
+        T_CONTAINS(errs.v[0].text, "key 'x' is already bound in context image on line 4 of ");
+        T_CONTAINS(errs.v[0].text, "inc_bad.menu");
+        snprintf(want, sizeof want, "%s:5:12: ", main_path);
+        T_CHECK(strncmp(errs.v[0].text, want, strlen(want)) == 0);
+        T_CONTAINS(errs.v[1].text, "inc_nothere.menu': no such file");
+        T_EQ(errs.v[2].file, 1);
+        snprintf(want, sizeof want, "%s:3:19: 'max=' cannot be set here", t_tmp("inc_bad.menu"));
+        T_CONTAINS(errs.v[2].text, want);
+    }
+    menu_errors_free(&errs);
+
+    /* cycles: a script that includes itself, directly or through another */
+    const char *self = put(0, "inc_self.menu", H "include inc_self.menu\n" F);
+    T_EQ(load(self, &m, &errs), ERR_FORMAT);
+    T_EQ(errs.n, 1);
+    T_CONTAINS(errs.n ? errs.v[0].text : "", ":2:9: 'inc_self.menu' includes itself (it is "
+               "this script)");
+    menu_errors_free(&errs);
+    put(0, "inc_a.menu", H "include inc_b.menu\n" F);
+    put(1, "inc_b.menu", H "include inc_a.menu\n");
+    T_EQ(load(t_tmp("inc_a.menu"), &m, &errs), ERR_FORMAT);
+    T_EQ(errs.n, 1);
+    T_CONTAINS(errs.n ? errs.v[0].text : "", "inc_b.menu:2:9: 'inc_a.menu' includes itself "
+               "(it is being read already)");
+    menu_errors_free(&errs);
+
+    /* the depth limit: d0 includes d1 ... d5; d5 is one level too deep */
+    for (int i = 0; i <= MENU_MAX_INCLUDE + 1; i++) {
+        char name[32], text[128];
+        snprintf(name, sizeof name, "inc_d%d.menu", i);
+        snprintf(text, sizeof text, H "include inc_d%d.menu\n%s", i + 1, i == 0 ? F : "");
+        put(0, name, text);
+    }
+    T_EQ(load(t_tmp("inc_d0.menu"), &m, &errs), ERR_FORMAT);
+    T_EQ(errs.n, 1);
+    T_CONTAINS(errs.n ? errs.v[0].text : "", "inc_d4.menu:2:9: includes nest at most 4 deep; "
+               "'inc_d5.menu' would be level 5");
+    menu_errors_free(&errs);
+
+    /* without a file name there is nothing to include next to */
+    const char *t = H "include x.menu\n" F;
+    Err e;
+    T_EQ(menu_parse(&m, t, strlen(t), NULL, tops, N_TOPS, &errs, &e), ERR_FORMAT);
+    T_CONTAINS(errs.n ? errs.v[0].text : "", "(menu):2:9: 'include' needs the script's own "
+               "file name");
+    menu_errors_free(&errs);
+}
+
 static void
 crlf_and_comments_accepted(void)
 {
@@ -403,9 +556,10 @@ round_trip_test_script(void)
     size_t len;
     Err e;
     char *d = menu_dump(m, &len, &e);
-    T_CONTAINS(d, "  number sigma \"Sigma\" min=0.5 max=10 step=0.5 default=2.5 help=\"width\"\n");
-    T_CONTAINS(d, "  point at \"Point\" help=\"move and press \\\"Enter\\\"\"\n");
-    T_CONTAINS(d, "      item g \"Gaussian\" filter op=gaussian form smooth\n");
+    T_CONTAINS(d, "form smooth filter \"Smoothing\"\n  field sigma \"Sigma\"\n"
+               "  field op \"Filter\"\n  field amount \"How \\\"much\\\"\"\n");
+    T_CONTAINS(d, "  field at \"Point\"\n");
+    T_CONTAINS(d, "      item g \"Gaussian\" filter form smooth\n");
     T_CONTAINS(d, "  item c \"Calc\" calc expr=\"b = a * 2\"\n");
     T_CONTAINS(d, "  item o \"Open...\" open key ctrl-o\n");
     T_CONTAINS(d, "bind image plus filter op=gaussian sigma=0.1\n");
@@ -443,10 +597,39 @@ round_trip_shipped_scripts(void)
             }
             T_EQ(found, 6);
             T_CHECK(m->n_binds > 20);
+            /* both take their forms from forms.menu, and a form's default is
+             * the table's (the one the command line has) */
+            T_CHECK(m->n_forms > 20);
+            int differ = 0;
+            for (int f = 0; f < m->n_forms; f++) {
+                const MenuOp *o = &optable_ops[m->forms[f].op];
+                for (int k = 0; k < m->forms[f].n_fields; k++) {
+                    const MenuField *fd = &m->forms[f].fields[k];
+                    const MenuOpField *of = &o->fields[menu_op_field(o, fd->name)];
+                    bool num = of->kind == MENU_FIELD_NUMBER;
+                    double v = of->def ? atof(of->def) : 0, w = fd->def ? atof(fd->def) : 0;
+                    differ += fd->kind != of->kind || !of->def != !fd->def ||
+                              (num && (fd->min != of->min || fd->max != of->max || v != w)) ||
+                              (!num && of->def && strcmp(of->def, fd->def) != 0);
+                }
+            }
+            T_EQ(differ, 0);
         }
         menu_free(m);
         alloc_free(buf);
     }
+    /* forms.menu is the only place of the forms: the two scripts have them all */
+    Menu *a = NULL, *b = NULL;
+    Err e;
+    T_EQ(menu_load(&a, "keymaps/anamica.menu", optable_ops, optable_n_ops, NULL, &e), ERR_OK);
+    T_EQ(menu_load(&b, "keymaps/vi.menu", optable_ops, optable_n_ops, NULL, &e), ERR_OK);
+    T_CHECK(a && b && a->n_forms == b->n_forms);
+    for (int f = 0; a && b && f < a->n_forms && f < b->n_forms; f++) {
+        T_STREQ(a->forms[f].name, b->forms[f].name);
+        T_EQ(a->forms[f].n_fields, b->forms[f].n_fields);
+    }
+    menu_free(a);
+    menu_free(b);
 }
 
 static void
@@ -463,6 +646,13 @@ op_table_is_consistent(void)
             bad += menu_op_field(o, f->name) != k;
             bad += f->kind == MENU_FIELD_NUMBER && !(f->min < f->max);
             bad += f->kind == MENU_FIELD_CHOICE && (!f->choices || !*f->choices);
+            /* a default the form shows must be one the field takes */
+            char *end = NULL;
+            double v = f->def ? strtod(f->def, &end) : 0;
+            bad += f->def && f->kind == MENU_FIELD_NUMBER &&
+                   (*end || v < f->min || v > f->max || (f->integer && v != (long long)v));
+            bad += f->def && f->kind == MENU_FIELD_CHOICE &&
+                   !strstr(f->choices ? f->choices : "", f->def);
         }
     }
     T_EQ(bad, 0);
@@ -532,6 +722,7 @@ t_menu(void)
     T_RUN(good_script_structure);
     T_RUN(malformed_scripts_report_line_and_column);
     T_RUN(error_cap_long_lines_and_size);
+    T_RUN(includes_read_scripts_next_to_the_includer);
     T_RUN(crlf_and_comments_accepted);
     T_RUN(round_trip_test_script);
     T_RUN(round_trip_shipped_scripts);

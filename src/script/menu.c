@@ -4,7 +4,9 @@
  * what is wrong at which column; menu_err() adds FILE:LINE: from the file
  * loop, where the line number is counted as the line is read.  Checks that
  * need the whole file (form references, empty menus) run after the loop with
- * the line and column remembered at the statement.
+ * the line and column remembered at the statement.  `include` reads the
+ * other script's lines into the same Parser (the file index goes with every
+ * line number, so a message names the right file); the Menu never knows.
  */
 #include "menu.h"
 
@@ -34,8 +36,7 @@ static const char *const menu_kind_names[MENU_FIELD_KIND_COUNT] = {
 };
 
 static const char *const menu_statements[] = {
-    "anamica-menu", "menu", "item", "sep", "form", "bind",
-    "number", "choice", "text", "file", "point", "roi",
+    "anamica-menu", "menu", "item", "sep", "form", "field", "bind", "include",
 };
 
 typedef enum { TOK_WORD, TOK_STR, TOK_ASSIGN } TokKind;
@@ -48,15 +49,29 @@ typedef struct Tok {
     int val_col;
 } Tok;
 
+/* A place in the scripts read: file index and line in one int (a script has
+ * at most MENU_MAX_BYTES + 1 lines), for "already ... on line N" messages. */
+#define LOC_SHIFT 21
+#define LOC(file, line) (((file) << LOC_SHIFT) | (line))
+#define LOC_FILE(l) ((l) >> LOC_SHIFT)
+#define LOC_LINE(l) ((l) & ((1 << LOC_SHIFT) - 1))
+
 typedef struct FormRef {  /* an item's or binding's `form NAME`, resolved at the end */
     char *name;
-    int line, col;
+    int file, line, col;
     bool bind;
     int idx;
 } FormRef;
 
 typedef struct Parser {
-    const char *path;
+    char *files[MENU_MAX_FILES];    /* the scripts read, [0] the one parsed */
+    int n_files;
+    int file;                       /* the one being read */
+    bool can_include;
+    dev_t dev[MENU_MAX_INCLUDE + 1];/* the include chain being read, for cycles */
+    ino_t ino[MENU_MAX_INCLUDE + 1];
+    bool has_id[MENU_MAX_INCLUDE + 1];
+    int depth;                      /* 0: the script parsed */
     const MenuOp *ops;
     int n_ops;
     MenuErrors *errs;
@@ -71,16 +86,18 @@ typedef struct Parser {
     int open_form;                  /* form taking fields, or -1 */
     /* mnemonics used in the open menu of each level (level 0 = the bar) */
     KeyCode used[MENU_MAX_DEPTH + 2][MENU_MAX_PER_MENU];
-    int used_line[MENU_MAX_DEPTH + 2][MENU_MAX_PER_MENU];
+    int used_line[MENU_MAX_DEPTH + 2][MENU_MAX_PER_MENU];   /* LOC */
     int n_used[MENU_MAX_DEPTH + 2];
     int n_in_menu[MENU_MAX_DEPTH + 2];
-    int *bound;                     /* [ctx * MENU_KEY_SLOTS + slot]: line, 0 = free */
+    int *bound;                     /* [ctx * MENU_KEY_SLOTS + slot]: LOC + 1, 0 = free */
     FormRef *refs;
     int n_refs, cap_refs;
     int cap_entries, cap_forms, cap_binds;
     int *cap_fields;                /* per form */
     int *field_lines;               /* per form: field lines seen, good or bad */
     int *sub_col;                   /* per entry: the statement column (empty-menu check) */
+    int *entry_file;                /* per entry: its file */
+    int *form_file;                 /* per form: its file */
     Tok toks[MENU_MAX_TOKS];
     int n_toks;
     char arena[MENU_MAX_LINE * 2 + MENU_MAX_TOKS * 2];
@@ -134,14 +151,20 @@ menu_errors_free(MenuErrors *errs)
     }
 }
 
+static const char *
+menu_path(const Parser *p, int file)
+{
+    return file >= 0 && file < p->n_files && p->files[file] ? p->files[file] : "(menu)";
+}
+
 static void
-menu_diag_add(Parser *p, int line, int col, const char *msg)
+menu_diag_add(Parser *p, int file, int line, int col, const char *msg)
 {
     char text[sizeof ((MenuDiag *)0)->text];
     if (col > 0) {
-        snprintf(text, sizeof text, "%s:%d:%d: %s", p->path, line, col, msg);
+        snprintf(text, sizeof text, "%s:%d:%d: %s", menu_path(p, file), line, col, msg);
     } else {
-        snprintf(text, sizeof text, "%s: %s", p->path, msg);
+        snprintf(text, sizeof text, "%s: %s", menu_path(p, file), msg);
     }
     if (p->n_err == 0) {
         snprintf(p->first, sizeof p->first, "%s", text);
@@ -162,16 +185,17 @@ menu_diag_add(Parser *p, int line, int col, const char *msg)
         v->cap = nc;
     }
     MenuDiag *d = &v->v[v->n++];
+    d->file = file;
     d->line = line;
     d->col = col;
     memcpy(d->text, text, sizeof d->text);
 }
 
-static void menu_err_at(Parser *p, int line, int col, const char *fmt, ...)
-    __attribute__((format(printf, 4, 5)));
+static void menu_err_at(Parser *p, int file, int line, int col, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
 
 static void
-menu_err_at(Parser *p, int line, int col, const char *fmt, ...)
+menu_err_at(Parser *p, int file, int line, int col, const char *fmt, ...)
 {
     if (p->stop) {
         return;
@@ -181,12 +205,12 @@ menu_err_at(Parser *p, int line, int col, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
-    menu_diag_add(p, line, col, msg);
+    menu_diag_add(p, file, line, col, msg);
     if (p->n_err >= MENU_MAX_ERRORS && !p->stop) {
         char cap[80];
         snprintf(cap, sizeof cap, "too many errors (%d); the rest of the script was not "
                  "checked", MENU_MAX_ERRORS);
-        menu_diag_add(p, line, 0, cap);
+        menu_diag_add(p, file, line, 0, cap);
         p->n_err--;   /* why: the note is not an error of its own */
         if (p->errs) {
             p->errs->truncated = true;
@@ -195,7 +219,20 @@ menu_err_at(Parser *p, int line, int col, const char *fmt, ...)
     }
 }
 
-#define menu_err(p, col, ...) menu_err_at((p), (p)->line, (col), __VA_ARGS__)
+#define menu_err(p, col, ...) menu_err_at((p), (p)->file, (p)->line, (col), __VA_ARGS__)
+
+/* "line 12", or "line 12 of forms.menu" when loc is in another file than the
+ * one being read. */
+static const char *
+menu_where(const Parser *p, int loc, char *buf, size_t len)
+{
+    if (LOC_FILE(loc) == p->file) {
+        snprintf(buf, len, "line %d", LOC_LINE(loc));
+    } else {
+        snprintf(buf, len, "line %d of %.200s", LOC_LINE(loc), menu_path(p, LOC_FILE(loc)));
+    }
+    return buf;
+}
 
 static char *
 menu_dup(Parser *p, const char *s)
@@ -550,11 +587,12 @@ menu_bind_key(Parser *p, MenuContext c, KeyCode k, int col)
 {
     int *slot = &p->bound[(int)c * MENU_KEY_SLOTS + menu_key_slot(k)];
     if (*slot) {
-        char kn[KEY_NAME_MAX];
-        menu_err(p, col, "key '%s' is already bound in context %s on line %d",
-                 key_to_name(k, kn, sizeof kn), menu_ctx_names[c], *slot);
+        char kn[KEY_NAME_MAX], wh[256];
+        menu_err(p, col, "key '%s' is already bound in context %s on %s",
+                 key_to_name(k, kn, sizeof kn), menu_ctx_names[c],
+                 menu_where(p, *slot - 1, wh, sizeof wh));
     } else {
-        *slot = p->line;
+        *slot = LOC(p->file, p->line) + 1;   /* why + 1: 0 marks a free slot */
     }
 }
 
@@ -770,6 +808,7 @@ menu_add_ref(Parser *p, int tok, bool bind, int idx)
     }
     FormRef *r = &p->refs[p->n_refs++];
     r->name = menu_dup(p, p->toks[tok].text);
+    r->file = p->file;
     r->line = p->line;
     r->col = p->toks[tok].col;
     r->bind = bind;
@@ -786,6 +825,16 @@ menu_close_levels(Parser *p, int level)
         p->n_used[l] = 0;
         p->n_in_menu[l] = 0;
     }
+}
+
+/* A statement at indent 0 that is not a menu ends the open menus; the bar's
+ * mnemonics stay claimed (why: the bar spans the whole script). */
+static void
+menu_close_top(Parser *p)
+{
+    menu_close_levels(p, 1);
+    p->open[0] = -1;
+    p->open_form = -1;
 }
 
 /* Checks that a menu/item/sep at indent level fits under an open menu and
@@ -816,15 +865,16 @@ menu_place(Parser *p, int level, const char *what, KeyCode key, int key_col)
     if (key != KEYC_NONE) {
         for (int i = 0; i < p->n_used[level]; i++) {
             if (p->used[level][i] == key) {
-                char kn[KEY_NAME_MAX];
-                menu_err(p, key_col, "hot key '%s' is already used in this menu on line %d",
-                         key_to_name(key, kn, sizeof kn), p->used_line[level][i]);
+                char kn[KEY_NAME_MAX], wh[256];
+                menu_err(p, key_col, "hot key '%s' is already used in this menu on %s",
+                         key_to_name(key, kn, sizeof kn),
+                         menu_where(p, p->used_line[level][i], wh, sizeof wh));
                 return parent;
             }
         }
         if (p->n_used[level] < MENU_MAX_PER_MENU) {
             p->used[level][p->n_used[level]] = key;
-            p->used_line[level][p->n_used[level]++] = p->line;
+            p->used_line[level][p->n_used[level]++] = LOC(p->file, p->line);
         }
     }
     return parent;
@@ -839,12 +889,17 @@ menu_new_entry(Parser *p, MenuEntryKind kind, int level, int parent)
     }
     int cap = p->cap_entries;
     int *nc = realloc(p->sub_col, (size_t)cap * sizeof *nc);
+    if (nc) {
+        p->sub_col = nc;
+        nc = realloc(p->entry_file, (size_t)cap * sizeof *nc);
+    }
     if (!nc) {
         p->nomem = p->stop = true;
         return NULL;
     }
-    p->sub_col = nc;
+    p->entry_file = nc;
     p->sub_col[m->n_entries] = level * 2 + 1;
+    p->entry_file[m->n_entries] = p->file;
     MenuEntry *en = &m->entries[m->n_entries++];
     memset(en, 0, sizeof *en);
     en->kind = kind;
@@ -995,8 +1050,7 @@ menu_st_bind(Parser *p, int level)
 static void
 menu_st_form(Parser *p, int level)
 {
-    p->open_form = -1;
-    menu_close_levels(p, 0);
+    menu_close_top(p);
     if (level != 0) {
         menu_err(p, 1, "'form' lines are not indented");
         return;
@@ -1012,8 +1066,10 @@ menu_st_form(Parser *p, int level)
     if (name) {
         for (int i = 0; i < m->n_forms; i++) {
             if (strcmp(m->forms[i].name, name) == 0) {
-                menu_err(p, p->toks[1].col, "form '%.40s' is already defined on line %d", name,
-                         m->forms[i].line);
+                char wh[256];
+                menu_err(p, p->toks[1].col, "form '%.40s' is already defined on %s", name,
+                         menu_where(p, LOC(p->form_file[i], m->forms[i].line), wh,
+                                    sizeof wh));
                 return;
             }
         }
@@ -1038,9 +1094,16 @@ menu_st_form(Parser *p, int level)
             return;
         }
         p->field_lines = nc;
+        nc = realloc(p->form_file, (size_t)p->cap_forms * sizeof *nc);
+        if (!nc) {
+            p->nomem = p->stop = true;
+            return;
+        }
+        p->form_file = nc;
     }
     p->cap_fields[m->n_forms] = 0;
     p->field_lines[m->n_forms] = 0;
+    p->form_file[m->n_forms] = p->file;
     MenuForm *f = &m->forms[m->n_forms++];
     memset(f, 0, sizeof *f);
     f->name = menu_dup(p, name);
@@ -1048,61 +1111,6 @@ menu_st_form(Parser *p, int level)
     f->title = menu_dup(p, title ? title : "");
     f->line = p->line;
     p->open_form = m->n_forms - 1;
-}
-
-/* values=a,b,c of a choice field: each must be a choice of the op. */
-static bool
-menu_field_choices(Parser *p, MenuField *fd, const MenuOpField *of, const MenuOp *op,
-                   const Tok *t)
-{
-    const char *src = t ? t->val : of->choices;
-    char sep = t ? ',' : '|';
-    const char *q = src ? src : "";
-    int col = t ? t->val_col : 0;
-    bool ok = true;
-    while (*q) {
-        const char *c = strchr(q, sep);
-        size_t l = c ? (size_t)(c - q) : strlen(q);
-        char w[128];
-        if (l == 0 || l >= sizeof w) {
-            menu_err(p, col, "empty or overlong choice in values=");
-            return false;
-        }
-        memcpy(w, q, l);
-        w[l] = 0;
-        if (!menu_choice_has(of->choices, w)) {
-            menu_err(p, col, "'%s' is not a choice of field '%s' of '%s' (%s)", w, of->name,
-                     op->name, of->choices ? of->choices : "none");
-            ok = false;
-        } else {
-            bool dup = false;
-            for (int i = 0; i < fd->n_choices; i++) {
-                dup = dup || strcmp(fd->choices[i], w) == 0;
-            }
-            if (dup) {
-                menu_err(p, col, "choice '%s' listed twice", w);
-                ok = false;
-            } else {
-                char **nv = realloc(fd->choices, (size_t)(fd->n_choices + 1) * sizeof *nv);
-                if (!nv) {
-                    p->nomem = p->stop = true;
-                    return false;
-                }
-                fd->choices = nv;
-                fd->choices[fd->n_choices++] = menu_dup(p, w);
-            }
-        }
-        if (!c) {
-            break;
-        }
-        q = c + 1;
-        col += (int)l + 1;
-    }
-    if (fd->n_choices == 0 && ok) {
-        menu_err(p, col, "field '%s' has no choices", of->name);
-        ok = false;
-    }
-    return ok;
 }
 
 static void
@@ -1118,13 +1126,80 @@ menu_field_free(MenuField *fd)
     free(fd->choices);
 }
 
+/* The step of a number field: the table's, else 1 for whole numbers and a
+ * round 1, 2 or 5 times a power of ten near a tenth of the range. */
+static double
+menu_step(const MenuOpField *of)
+{
+    if (of->step > 0) {
+        return of->step;
+    }
+    double span = of->max - of->min;
+    if (of->integer || !(span > 0) || !isfinite(span)) {
+        return 1;
+    }
+    double t = span / 10, p10 = pow(10, floor(log10(t)));
+    double m = t / p10;
+    return (m >= 5 ? 5 : m >= 2 ? 2 : 1) * p10;
+}
+
+/* Fills fd from the table's field of: everything but name and label. */
+static bool
+menu_field_from_table(Parser *p, MenuField *fd, const MenuOpField *of, const MenuOp *op)
+{
+    fd->kind = of->kind;
+    if (of->kind == MENU_FIELD_NUMBER) {
+        fd->min = of->min;
+        fd->max = of->max;
+        fd->step = menu_step(of);
+    }
+    if (of->kind == MENU_FIELD_CHOICE) {
+        const char *q = of->choices ? of->choices : "";
+        while (*q) {
+            const char *bar = strchr(q, '|');
+            size_t l = bar ? (size_t)(bar - q) : strlen(q);
+            char **nv = realloc(fd->choices, (size_t)(fd->n_choices + 1) * sizeof *nv);
+            char *w = malloc(l + 1);
+            if (!nv || !w) {
+                free(w);
+                if (nv) {
+                    fd->choices = nv;
+                }
+                p->nomem = p->stop = true;
+                return false;
+            }
+            memcpy(w, q, l);
+            w[l] = 0;
+            fd->choices = nv;
+            fd->choices[fd->n_choices++] = w;
+            q = bar ? bar + 1 : q + l;
+        }
+        if (fd->n_choices == 0) {
+            menu_err(p, p->toks[1].col, "field '%s' of '%s' has no choices in the operation "
+                     "table", of->name, op->name);
+            return false;
+        }
+    }
+    double v;
+    char canon[64];
+    if (of->def && of->kind == MENU_FIELD_NUMBER && menu_parse_num(of->def, &v)) {
+        menu_fmt_num(canon, sizeof canon, v);   /* why: "2.50" and "2.5" compare equal */
+        fd->def = menu_dup(p, canon);
+    } else {
+        fd->def = menu_dup(p, of->def);
+    }
+    fd->help = menu_dup(p, of->help ? of->help : "");
+    return !p->nomem;
+}
+
+/* `  field NAME "LABEL"`: which of the form's op's fields the dialog shows. */
 static void
-menu_st_field(Parser *p, int level, MenuFieldKind kind)
+menu_st_field(Parser *p, int level)
 {
     if (p->open_form < 0 || level != 1) {
         if (p->open_form < 0) {
-            menu_err(p, level * 2 + 1, "'%s' field outside a form; put it two spaces under a "
-                     "'form' line", menu_kind_names[kind]);
+            menu_err(p, level * 2 + 1, "'field' outside a form; put it two spaces under a "
+                     "'form' line");
         } else {
             menu_err(p, level * 2 + 1, "form fields are indented exactly two spaces");
         }
@@ -1147,10 +1222,24 @@ menu_st_field(Parser *p, int level, MenuFieldKind kind)
         return;
     }
     const MenuOpField *of = &op->fields[fi];
-    if (of->kind != kind) {
-        menu_err(p, p->toks[0].col, "field '%s' of '%s' is a %s, not a %s", name, op->name,
-                 menu_kind_names[of->kind], menu_kind_names[kind]);
-        return;
+    bool ok = true;
+    for (int i = 3; i < p->n_toks; i++) {
+        const Tok *t = &p->toks[i];
+        static const char *const table_attrs[] = {
+            "min", "max", "step", "default", "values", "help",
+        };
+        bool known = false;
+        for (size_t k = 0; k < sizeof table_attrs / sizeof table_attrs[0]; k++) {
+            known = known || (t->kind == TOK_ASSIGN && strcmp(t->text, table_attrs[k]) == 0);
+        }
+        if (known) {
+            menu_err(p, t->col, "'%s=' cannot be set here: ranges and defaults come from the "
+                     "operation table (see `anamica %s --help`)", t->text, op->name);
+        } else {
+            menu_err(p, t->col, "unexpected %s '%.40s' after the field's label (a field "
+                     "line is: field NAME \"LABEL\")", menu_kind_str(t->kind), t->text);
+        }
+        ok = false;
     }
     for (int i = 0; i < form->n_fields; i++) {
         if (strcmp(form->fields[i].name, name) == 0) {
@@ -1159,143 +1248,19 @@ menu_st_field(Parser *p, int level, MenuFieldKind kind)
             return;
         }
     }
-    /* attributes by name; which ones a kind takes */
-    static const char *const attrs[] = { "min", "max", "step", "default", "help", "values" };
-    enum { A_MIN, A_MAX, A_STEP, A_DEF, A_HELP, A_VALUES, A_N };
-    const Tok *at[A_N] = { 0 };
-    bool ok = true;
-    for (int i = 3; i < p->n_toks; i++) {
-        const Tok *t = &p->toks[i];
-        if (t->kind != TOK_ASSIGN) {
-            menu_err(p, t->col, "expected attribute=value, found %s", menu_kind_str(t->kind));
-            ok = false;
-            continue;
-        }
-        int a = -1;
-        for (int k = 0; k < A_N; k++) {
-            if (strcmp(t->text, attrs[k]) == 0) {
-                a = k;
-            }
-        }
-        bool takes = a == A_DEF || a == A_HELP ||
-                     (kind == MENU_FIELD_NUMBER && a >= A_MIN && a <= A_STEP) ||
-                     (kind == MENU_FIELD_CHOICE && a == A_VALUES);
-        if (a < 0 || !takes) {
-            menu_err(p, t->col, "a %s field has no attribute '%.40s' (it takes %s)",
-                     menu_kind_names[kind], t->text,
-                     kind == MENU_FIELD_NUMBER ? "min, max, step, default, help" :
-                     kind == MENU_FIELD_CHOICE ? "values, default, help" : "default, help");
-            ok = false;
-        } else if (at[a]) {
-            menu_err(p, t->col, "attribute '%s' given twice", t->text);
-            ok = false;
-        } else {
-            at[a] = t;
-        }
+    if (!*label) {
+        menu_err(p, p->toks[2].col, "empty label");
+        ok = false;
     }
     MenuField fd;
     memset(&fd, 0, sizeof fd);
-    fd.kind = kind;
-    fd.min = of->min;
-    fd.max = of->max;
     fd.line = p->line;
-    if (kind == MENU_FIELD_NUMBER) {
-        const Tok *mt[2] = { at[A_MIN], at[A_MAX] };
-        double *dst[2] = { &fd.min, &fd.max };
-        for (int k = 0; k < 2; k++) {
-            double v;
-            if (!mt[k]) {
-                continue;
-            }
-            if (!menu_parse_num(mt[k]->val, &v)) {
-                menu_err(p, mt[k]->val_col, "'%.40s' is not a number", mt[k]->val);
-                ok = false;
-            } else if (v < of->min || v > of->max || (of->integer && v != floor(v))) {
-                char a[32], b[32];
-                menu_fmt_num(a, sizeof a, of->min);
-                menu_fmt_num(b, sizeof b, of->max);
-                menu_err(p, mt[k]->val_col, "%s=%.40s is outside the range %s..%s of field "
-                         "'%s' of '%s'%s", k ? "max" : "min", mt[k]->val, a, b, name,
-                         op->name, of->integer ? " (whole numbers)" : "");
-                ok = false;
-            } else {
-                *dst[k] = v;
-            }
-        }
-        if (ok && fd.min >= fd.max) {
-            menu_err(p, at[A_MAX] ? at[A_MAX]->val_col : p->toks[1].col,
-                     "max must be larger than min");
-            ok = false;
-        }
-        fd.step = of->integer ? 1 : (fd.max - fd.min) / 100;
-        if (at[A_STEP]) {
-            double v;
-            if (!menu_parse_num(at[A_STEP]->val, &v) || !(v > 0) ||
-                v > fd.max - fd.min || (of->integer && v != floor(v))) {
-                menu_err(p, at[A_STEP]->val_col, "step=%.40s must be a number above 0 and at "
-                         "most max - min%s", at[A_STEP]->val,
-                         of->integer ? " (a whole number)" : "");
-                ok = false;
-            } else {
-                fd.step = v;
-            }
-        }
-    } else if (kind == MENU_FIELD_CHOICE) {
-        ok = menu_field_choices(p, &fd, of, op, at[A_VALUES]) && ok;
-    }
-    char canon[MENU_MAX_LINE + 1];
-    if (at[A_DEF]) {
-        if (!menu_check_value(p, op, of, at[A_DEF]->val, at[A_DEF]->val_col, fd.min, fd.max,
-                              canon, sizeof canon)) {
-            ok = false;
-        } else {
-            bool in = true;
-            if (kind == MENU_FIELD_CHOICE) {
-                in = false;
-                for (int i = 0; i < fd.n_choices; i++) {
-                    in = in || strcmp(fd.choices[i], canon) == 0;
-                }
-            }
-            if (!in) {
-                menu_err(p, at[A_DEF]->val_col, "default '%s' is not among values=", canon);
-                ok = false;
-            }
-            fd.def = menu_dup(p, canon);
-        }
-    } else if (of->def) {
-        /* why no error: the op's default applies only when it fits the form */
-        double v;
-        bool fits = true;
-        if (kind == MENU_FIELD_NUMBER) {
-            fits = menu_parse_num(of->def, &v) && v >= fd.min && v <= fd.max;
-            if (fits) {
-                menu_fmt_num(canon, sizeof canon, v);
-            }
-        } else {
-            snprintf(canon, sizeof canon, "%s", of->def);
-            if (kind == MENU_FIELD_CHOICE) {
-                fits = false;
-                for (int i = 0; i < fd.n_choices; i++) {
-                    fits = fits || strcmp(fd.choices[i], canon) == 0;
-                }
-            }
-        }
-        if (fits) {
-            fd.def = menu_dup(p, canon);
-        }
-    }
-    if (kind != MENU_FIELD_NUMBER) {
-        fd.min = fd.max = fd.step = 0;
-    }
     fd.name = menu_dup(p, name);
     fd.label = menu_dup(p, label);
-    fd.help = menu_dup(p, at[A_HELP] ? at[A_HELP]->val : of->help ? of->help : "");
+    ok = menu_field_from_table(p, &fd, of, op) && ok;
     if (!ok || p->nomem) {
         menu_field_free(&fd);
         return;
-    }
-    if (!*label) {
-        menu_err(p, p->toks[2].col, "empty label");
     }
     if (!menu_grow(p, (void **)&form->fields, &p->cap_fields[p->open_form], form->n_fields,
                    sizeof *form->fields)) {
@@ -1352,6 +1317,106 @@ menu_line_failed(Parser *p, int level)
     p->open[level] = MENU_BROKEN;
 }
 
+static void menu_parse_text(Parser *p, const char *text, size_t len);
+
+/* Where `include name` in the file being read points: next to that file. */
+static bool
+menu_include_path(const Parser *p, const char *name, char *buf, size_t len)
+{
+    const char *cur = p->files[p->file];
+    const char *slash = cur ? strrchr(cur, '/') : NULL;
+    int k;
+    if (name[0] == '/' || !slash) {
+        k = snprintf(buf, len, "%s", name);
+    } else {
+        k = snprintf(buf, len, "%.*s/%s", (int)(slash - cur), cur, name);
+    }
+    return k >= 0 && (size_t)k < len;
+}
+
+/* `include NAME`: the statements of another script, read here. */
+static void
+menu_st_include(Parser *p, int level)
+{
+    menu_close_top(p);
+    if (level != 0) {
+        menu_err(p, 1, "'include' lines are not indented");
+        return;
+    }
+    if (p->n_toks < 2 || p->toks[1].kind == TOK_ASSIGN) {
+        menu_need(p, 1, TOK_WORD, "a script's file name after 'include'");
+        return;
+    }
+    if (p->n_toks > 2) {
+        menu_err(p, p->toks[2].col, "unexpected '%.40s' after the file name", p->toks[2].text);
+        return;
+    }
+    int col = p->toks[1].col;
+    char name[MENU_MAX_LINE + 1], path[4096];
+    snprintf(name, sizeof name, "%s", p->toks[1].text);
+    if (!p->can_include) {
+        menu_err(p, col, "'include' needs the script's own file name (none was given)");
+        return;
+    }
+    if (!*name || !menu_include_path(p, name, path, sizeof path)) {
+        menu_err(p, col, "file name '%.60s' is empty or too long", name);
+        return;
+    }
+    if (p->depth >= MENU_MAX_INCLUDE) {
+        menu_err(p, col, "includes nest at most %d deep; '%.60s' would be level %d",
+                 MENU_MAX_INCLUDE, name, p->depth + 1);
+        return;
+    }
+    if (p->n_files >= MENU_MAX_FILES) {
+        menu_err(p, col, "more than %d scripts in all; '%.60s' is not read", MENU_MAX_FILES,
+                 name);
+        return;
+    }
+    struct stat st;
+    if (stat(path, &st) != 0 || !S_ISREG(st.st_mode)) {
+        menu_err(p, col, "cannot include '%.200s': no such file", path);
+        return;
+    }
+    for (int d = 0; d <= p->depth; d++) {
+        if (p->has_id[d] && p->dev[d] == st.st_dev && p->ino[d] == st.st_ino) {
+            menu_err(p, col, "'%.200s' includes itself (it is %s)", name,
+                     d == p->depth ? "this script" : "being read already");
+            return;
+        }
+    }
+    if (st.st_size > MENU_MAX_BYTES) {
+        menu_err(p, col, "'%.200s' is %lld bytes; the limit is %d", path,
+                 (long long)st.st_size, MENU_MAX_BYTES);
+        return;
+    }
+    char *buf;
+    size_t len;
+    Err e;
+    if (rfile_slurp(path, MENU_MAX_BYTES, &buf, &len, &e)) {
+        menu_err(p, col, "cannot include '%.200s': %.200s", path, e.msg);
+        return;
+    }
+    char *dup = menu_dup(p, path);
+    if (!dup) {
+        alloc_free(buf);
+        return;
+    }
+    int saved_file = p->file, saved_line = p->line;
+    p->files[p->n_files] = dup;
+    p->file = p->n_files++;
+    p->depth++;
+    p->dev[p->depth] = st.st_dev;
+    p->ino[p->depth] = st.st_ino;
+    p->has_id[p->depth] = true;
+    p->seen_statement = false;
+    menu_parse_text(p, buf, len);
+    alloc_free(buf);
+    p->depth--;
+    p->file = saved_file;
+    p->line = saved_line;
+    menu_close_top(p);
+}
+
 static void
 menu_line(Parser *p, const char *s, size_t n)
 {
@@ -1398,11 +1463,14 @@ menu_line(Parser *p, const char *s, size_t n)
     } else if (strcmp(w, "sep") == 0) {
         menu_st_sep(p, level);
     } else if (strcmp(w, "bind") == 0) {
-        p->open_form = -1;
-        menu_close_levels(p, 0);
+        menu_close_top(p);
         menu_st_bind(p, level);
     } else if (strcmp(w, "form") == 0) {
         menu_st_form(p, level);
+    } else if (strcmp(w, "field") == 0) {
+        menu_st_field(p, level);
+    } else if (strcmp(w, "include") == 0) {
+        menu_st_include(p, level);
     } else {
         int k = -1;
         for (int i = 0; i < MENU_FIELD_KIND_COUNT; i++) {
@@ -1411,7 +1479,12 @@ menu_line(Parser *p, const char *s, size_t n)
             }
         }
         if (k >= 0) {
-            menu_st_field(p, level, (MenuFieldKind)k);
+            /* why a message of its own: the form of scripts before the table */
+            if (p->open_form >= 0) {
+                p->field_lines[p->open_form]++;   /* one mistake, one error */
+            }
+            menu_err(p, t->col, "'%s' field lines are gone: write 'field NAME \"LABEL\"' "
+                     "(the kind, range and default come from the operation table)", w);
         } else {
             char sug[80];
             int n_st = (int)(sizeof menu_statements / sizeof menu_statements[0]);
@@ -1463,21 +1536,24 @@ menu_finish(Parser *p)
         const MenuArg *args = r->bind ? m->binds[r->idx].args : m->entries[r->idx].args;
         int n_args = r->bind ? m->binds[r->idx].n_args : m->entries[r->idx].n_args;
         if (fi < 0) {
-            menu_err_at(p, r->line, r->col, "no form named '%.40s'", r->name);
+            menu_err_at(p, r->file, r->line, r->col, "no form named '%.40s'", r->name);
             continue;
         }
         const MenuForm *f = &m->forms[fi];
         if (op >= 0 && f->op >= 0 && f->op != op) {
-            menu_err_at(p, r->line, r->col, "form '%s' is for '%s', not '%s'", f->name,
-                        p->ops[f->op].name, p->ops[op].name);
+            menu_err_at(p, r->file, r->line, r->col, "form '%s' is for '%s', not '%s'",
+                        f->name, p->ops[f->op].name, p->ops[op].name);
             continue;
         }
+        p->file = r->file;   /* why: menu_where names the other file, if any */
         for (int a = 0; a < n_args; a++) {
             for (int k = 0; k < f->n_fields; k++) {
                 if (strcmp(args[a].name, f->fields[k].name) == 0) {
-                    menu_err_at(p, r->line, r->col, "field '%s' is both preset here and in "
-                                "form '%s' (line %d)", args[a].name, f->name,
-                                f->fields[k].line);
+                    char wh[256];
+                    menu_err_at(p, r->file, r->line, r->col, "field '%s' is both preset here "
+                                "and in form '%s' (%s)", args[a].name, f->name,
+                                menu_where(p, LOC(p->form_file[fi], f->fields[k].line), wh,
+                                           sizeof wh));
                 }
             }
         }
@@ -1487,27 +1563,40 @@ menu_finish(Parser *p)
             m->entries[r->idx].form = fi;
         }
     }
+    p->file = 0;
     bool any_bar = false;
     for (int i = 0; i < m->n_entries && !p->stop; i++) {
         const MenuEntry *en = &m->entries[i];
         any_bar = any_bar || en->parent < 0;
         if (en->kind == MENU_SUB && en->first_child < 0 && p->sub_col[i] > 0) {
-            menu_err_at(p, en->line, p->sub_col[i], "menu '%s' is empty", en->label);
+            menu_err_at(p, p->entry_file[i], en->line, p->sub_col[i], "menu '%s' is empty",
+                        en->label);
         }
     }
     for (int i = 0; i < m->n_forms && !p->stop; i++) {
         if (p->field_lines[i] == 0 && m->forms[i].op >= 0) {
-            menu_err_at(p, m->forms[i].line, 1, "form '%s' has no fields", m->forms[i].name);
+            menu_err_at(p, p->form_file[i], m->forms[i].line, 1, "form '%s' has no fields",
+                        m->forms[i].name);
         }
     }
-    if (!any_bar && !p->stop && p->n_err == 0) {
-        menu_err_at(p, p->line > 0 ? p->line : 1, 0, "the script defines no menu");
+    /* why forms count: a script of forms only is there to be included */
+    if (!any_bar && m->n_forms == 0 && !p->stop && p->n_err == 0) {
+        menu_err_at(p, 0, p->line > 0 ? p->line : 1, 0, "the script defines no menu");
     }
 }
 
-/* Errors in line order (the whole-file checks come last otherwise); stable,
- * and the "too many errors" note stays at the end.  Also the first error
- * named in e is the first in the file. */
+static bool
+menu_diag_after(const MenuDiag *a, const MenuDiag *b)
+{
+    if (a->file != b->file) {
+        return a->file > b->file;
+    }
+    return a->line > b->line || (a->line == b->line && a->col > b->col);
+}
+
+/* Errors in order of file, then line (the whole-file checks come last
+ * otherwise); stable, and the "too many errors" note stays at the end.  Also
+ * the first error named in e is the first in the file. */
 static void
 menu_sort_errors(Parser *p, MenuErrors *errs)
 {
@@ -1518,8 +1607,7 @@ menu_sort_errors(Parser *p, MenuErrors *errs)
     for (int i = 1; i < n; i++) {
         MenuDiag d = errs->v[i];
         int k = i - 1;
-        while (k >= 0 && (errs->v[k].line > d.line ||
-                          (errs->v[k].line == d.line && errs->v[k].col > d.col))) {
+        while (k >= 0 && menu_diag_after(&errs->v[k], &d)) {
             errs->v[k + 1] = errs->v[k];
             k--;
         }
@@ -1555,6 +1643,39 @@ menu_free(Menu *m)
     free(m);
 }
 
+/* The lines of one script (the one parsed, or an included one). */
+static void
+menu_parse_text(Parser *p, const char *text, size_t len)
+{
+    p->line = 0;
+    if (len > MENU_MAX_BYTES) {
+        menu_err(p, 0, "script is %zu bytes; the limit is %d", len, MENU_MAX_BYTES);
+        return;
+    }
+    if (len == 0) {
+        p->line = 1;
+        menu_err(p, 1, "empty script; it must start with 'anamica-menu %d'", MENU_VERSION);
+        return;
+    }
+    size_t pos = 0;
+    while (pos < len && !p->stop) {
+        const char *nl = memchr(text + pos, '\n', len - pos);
+        size_t n = nl ? (size_t)(nl - (text + pos)) : len - pos;
+        p->line++;
+        size_t body = n;
+        if (body > 0 && text[pos + body - 1] == '\r') {
+            body--;   /* CRLF files read like LF ones */
+        }
+        if (body > MENU_MAX_LINE) {
+            menu_err(p, MENU_MAX_LINE + 1, "line is %zu bytes long; the limit is %d", body,
+                     MENU_MAX_LINE);
+        } else {
+            menu_line(p, text + pos, body);
+        }
+        pos += n + (nl ? 1 : 0);
+    }
+}
+
 int
 menu_parse(Menu **out, const char *text, size_t len, const char *path, const MenuOp *ops,
            int n_ops, MenuErrors *errs, Err *e)
@@ -1569,7 +1690,16 @@ menu_parse(Menu **out, const char *text, size_t len, const char *path, const Men
         free(bound);
         return err_set(e, ERR_NOMEM, "%s: out of memory while reading the menu script", path);
     }
-    p->path = path ? path : "(menu)";
+    p->files[0] = strdup(path ? path : "(menu)");
+    p->n_files = 1;
+    p->can_include = path != NULL;
+    struct stat st;
+    if (path && stat(path, &st) == 0) {
+        p->dev[0] = st.st_dev;   /* why: a script that includes itself is a cycle */
+        p->ino[0] = st.st_ino;
+        p->has_id[0] = true;
+    }
+    p->nomem = p->stop = !p->files[0];
     p->ops = ops;
     p->n_ops = n_ops;
     p->errs = errs;
@@ -1579,37 +1709,18 @@ menu_parse(Menu **out, const char *text, size_t len, const char *path, const Men
     menu_close_levels(p, 0);
     m->ops = ops;
     m->n_ops = n_ops;
-    if (len > MENU_MAX_BYTES) {
-        menu_err_at(p, 0, 0, "script is %zu bytes; the limit is %d", len, MENU_MAX_BYTES);
-    } else if (len == 0) {
-        menu_err_at(p, 1, 1, "empty script; it must start with 'anamica-menu %d'",
-                    MENU_VERSION);
-    } else {
-        size_t pos = 0;
-        while (pos < len && !p->stop) {
-            const char *nl = memchr(text + pos, '\n', len - pos);
-            size_t n = nl ? (size_t)(nl - (text + pos)) : len - pos;
-            p->line++;
-            size_t body = n;
-            if (body > 0 && text[pos + body - 1] == '\r') {
-                body--;   /* CRLF files read like LF ones */
-            }
-            if (body > MENU_MAX_LINE) {
-                menu_err(p, MENU_MAX_LINE + 1, "line is %zu bytes long; the limit is %d", body,
-                         MENU_MAX_LINE);
-            } else {
-                menu_line(p, text + pos, body);
-            }
-            pos += n + (nl ? 1 : 0);
-        }
-        if (!p->stop) {
+    if (!p->stop) {
+        menu_parse_text(p, text, len);
+        bool whole = len > 0 && len <= MENU_MAX_BYTES;
+        if (whole && !p->stop) {
             menu_finish(p);
         }
     }
     menu_sort_errors(p, errs);
     int rc = ERR_OK;
     if (p->nomem) {
-        rc = err_set(e, ERR_NOMEM, "%s: out of memory while reading the menu script", p->path);
+        rc = err_set(e, ERR_NOMEM, "%s: out of memory while reading the menu script",
+                     path ? path : "(menu)");
     } else if (p->n_err) {
         rc = err_set(e, ERR_FORMAT, "%s (%d error%s in all)", p->first, p->n_err,
                      p->n_err == 1 ? "" : "s");
@@ -1620,8 +1731,13 @@ menu_parse(Menu **out, const char *text, size_t len, const char *path, const Men
     free(p->refs);
     free(p->cap_fields);
     free(p->field_lines);
+    free(p->form_file);
     free(p->sub_col);
+    free(p->entry_file);
     free(p->bound);
+    for (int i = 0; i < p->n_files; i++) {
+        free(p->files[i]);
+    }
     free(p);
     if (rc) {
         menu_free(m);
@@ -1740,14 +1856,6 @@ buf_args(Buf *b, const MenuArg *args, int n)
     }
 }
 
-static void
-buf_num(Buf *b, const char *name, double v)
-{
-    char t[32];
-    menu_fmt_num(t, sizeof t, v);
-    buf_printf(b, " %s=%s", name, t);
-}
-
 char *
 menu_dump(const Menu *m, size_t *len, Err *e)
 {
@@ -1764,27 +1872,9 @@ menu_dump(const Menu *m, size_t *len, Err *e)
         buf_quoted(&b, f->title);
         buf_printf(&b, "\n");
         for (int k = 0; k < f->n_fields; k++) {
-            const MenuField *fd = &f->fields[k];
-            buf_printf(&b, "  %s %s ", menu_kind_names[fd->kind], fd->name);
-            buf_quoted(&b, fd->label);
-            if (fd->kind == MENU_FIELD_NUMBER) {
-                buf_num(&b, "min", fd->min);
-                buf_num(&b, "max", fd->max);
-                buf_num(&b, "step", fd->step);
-            } else if (fd->kind == MENU_FIELD_CHOICE) {
-                buf_printf(&b, " values=");
-                for (int c = 0; c < fd->n_choices; c++) {
-                    buf_printf(&b, "%s%s", c ? "," : "", fd->choices[c]);
-                }
-            }
-            if (fd->def) {
-                buf_printf(&b, " default=");
-                buf_value(&b, fd->def);
-            }
-            if (fd->help && *fd->help) {
-                buf_printf(&b, " help=");
-                buf_quoted(&b, fd->help);
-            }
+            /* why name and label only: the rest is the table's, not the script's */
+            buf_printf(&b, "  field %s ", f->fields[k].name);
+            buf_quoted(&b, f->fields[k].label);
             buf_printf(&b, "\n");
         }
     }

@@ -4,11 +4,14 @@
  * structure lives in a plain text script (keymaps/anamica.menu; the format is
  * in doc/menu.md): the menu bar, pull-down menus nested at most three levels,
  * the operation each item invokes with preset arguments and an optional
- * accelerator, the dialog forms for operation parameters, and the key
- * bindings of each context.  Operation names, their fields, kinds and ranges
- * are checked against an operation table handed in as data (MenuOp; the
- * program passes optable_ops from optable.h, tests pass a small table), so
- * src/script never links against the algorithms.
+ * accelerator, the dialog forms (which of an operation's fields a dialog
+ * shows, in which order, with which labels), and the key bindings of each
+ * context.  Everything else about a field (kind, range, step, default,
+ * choices, help) comes from the operation table handed in as data (MenuOp;
+ * the program passes optable_ops from optable.h, tests pass a small table),
+ * never from the script, so src/script never links against the algorithms
+ * and no range is written twice.  `include FILE` reads another script's
+ * statements (keymaps/forms.menu holds the forms both shipped scripts use).
  *
  * Validation collects every error, each as "FILE:LINE:COL: message" with the
  * column of the offending token (1-based), up to MENU_MAX_ERRORS; nothing is
@@ -21,9 +24,9 @@
  *     }
  *     menu_errors_free(&errs);
  *
- * The dumper writes the canonical form (comments dropped, every value
- * explicit): menu_parse(menu_dump(m)) equals m (menu_equal) and dumping that
- * again gives the same bytes.
+ * The dumper writes the canonical form (comments dropped, includes expanded):
+ * menu_parse(menu_dump(m)) equals m (menu_equal) and dumping that again gives
+ * the same bytes.
  * Thread safety: no shared state; a Menu is read-only after parsing.
  */
 #ifndef ANAMICA_MENU_H
@@ -40,6 +43,8 @@
 #define MENU_MAX_BYTES (1 << 20)    /* 1 MiB: a script larger than this is refused */
 #define MENU_MAX_LINE 1024          /* bytes per line, without the newline */
 #define MENU_MAX_DEPTH 3            /* menu bar = 1, its pull-downs = 2, one more = 3 */
+#define MENU_MAX_INCLUDE 4          /* include nesting: a script, and 4 levels under it */
+#define MENU_MAX_FILES 32           /* scripts read in all, the first one included */
 
 /* ---- the operation table (data handed in by the caller) ---- */
 
@@ -61,6 +66,8 @@ typedef struct MenuOpField {
     const char *choices;  /* CHOICE: "a|b|c" */
     const char *def;      /* default value as text, or NULL */
     const char *help;     /* one line */
+    double step;          /* NUMBER: the form's step; 0: 1 for whole numbers, else a
+                           * round number near a tenth of the range */
 } MenuOpField;
 
 typedef struct MenuOp {
@@ -95,13 +102,13 @@ typedef struct MenuArg {      /* a preset argument: field=value */
 } MenuArg;
 
 typedef struct MenuField {    /* one field of a dialog form */
-    MenuFieldKind kind;
+    MenuFieldKind kind;       /* the rest but name and label: copied from the op table */
     char *name;               /* the op's field */
-    char *label;
-    char *help;               /* one line (from the op table when the script omits it) */
-    double min, max, step;    /* NUMBER (resolved: the op's range when omitted) */
-    char *def;                /* default value text, or NULL */
-    char **choices;           /* CHOICE: the buttons, in order */
+    char *label;              /* the script's */
+    char *help;               /* one line */
+    double min, max, step;    /* NUMBER; 0 otherwise */
+    char *def;                /* default value text (numbers canonical), or NULL */
+    char **choices;           /* CHOICE: the buttons, in the table's order */
     int n_choices;
     int line;
 } MenuField;
@@ -157,6 +164,7 @@ typedef struct Menu {
 /* ---- errors ---- */
 
 typedef struct MenuDiag {
+    int file;                 /* 0: the script parsed; 1, 2, ...: included ones, in order */
     int line, col;            /* 1-based; col 0 = the whole file */
     char text[320];           /* "FILE:LINE:COL: message" */
 } MenuDiag;
@@ -172,7 +180,12 @@ void menu_errors_free(MenuErrors *errs);
 /* ---- parse, load, dump ---- */
 
 /* Parses len bytes of text (need not be NUL-terminated); path names the
- * script in messages.  On success *out is a new Menu and errs is untouched.
+ * script in messages, and `include NAME` reads NAME next to it (an absolute
+ * NAME as it is; with path NULL a script may not include).  Includes nest at
+ * most MENU_MAX_INCLUDE deep, at most MENU_MAX_FILES scripts in all, and a
+ * script that includes itself (directly or not) is an error.  Errors are in
+ * order of file, then line and column.  On success *out is a new Menu and
+ * errs is untouched.
  * With errors: *out NULL, every error appended to errs (may be NULL), and e
  * says "PATH: N errors" with the first (ERR_FORMAT; ERR_NOMEM when memory
  * ran out).  ops must stay valid while the Menu lives. */

@@ -1,7 +1,9 @@
 /* fuzz_menu.c - libFuzzer target: menu_parse against anamica's operation
  * table.  A script either parses or fails with errors; one that parses must
  * round-trip (menu.h: parse(dump(m)) equals m, and the second dump is the
- * same text).  Built by tests/fuzz/run.sh. */
+ * same text).  The script has no file name, so `include` is an error rather
+ * than a read of whatever file the input names (why: runs stay reproducible).
+ * Built by tests/fuzz/run.sh. */
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -27,8 +29,8 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     Menu *m = NULL;
     MenuErrors errs = { 0 };
     Err e = { 0 };
-    int rc = menu_parse(&m, (const char *)data, size, "fuzz.menu", optable_ops, optable_n_ops,
-                        &errs, &e);
+    int rc = menu_parse(&m, (const char *)data, size, NULL, optable_ops, optable_n_ops, &errs,
+                        &e);
     if (rc != ERR_OK) {
         if (m || e.msg[0] == 0) {
             abort();
@@ -43,7 +45,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     Menu *m2 = NULL;
     MenuErrors errs2 = { 0 };
-    if (menu_parse(&m2, d1, n1, "dump.menu", optable_ops, optable_n_ops, &errs2, &e) != ERR_OK) {
+    if (menu_parse(&m2, d1, n1, NULL, optable_ops, optable_n_ops, &errs2, &e) != ERR_OK) {
         abort();
     }
     if (!menu_equal(m, m2)) {
