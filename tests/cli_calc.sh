@@ -83,6 +83,14 @@ expect 2 "$A" calc 'b = a' a=$CT -o "$T/x.png" --repeat 0
 expect 1 "$A" calc 'b = a' a=$T/missing.nii -o "$T/x.png"
 expect 2 "$A" calc 'b = 1 + 2' a=$CT -o "$T/x.png"
 has "$T/err" "the result is a number"
+# --expr (the viewer's field) instead of the first argument; one starting with '-'
+expect 0 "$A" calc --expr 'a - a' a=$CT -o "$T/z.mha" --json
+has "$T/out" '"range": [0, 0]'
+expect 0 "$A" calc --expr '-a' a=$CT -o "$T/n.mha" --json
+has "$T/out" '"range": [-1167, 896]'
+has "$T/out" '"expression": "-a"'
+expect 2 "$A" calc --expr 'b = a' 'b = a' a=$CT -o "$T/x.png"
+has "$T/err" "is not NAME=IN"
 if [ ! -e "$T/x.png" ]; then ok; else bad "a failed calc wrote its output"; fi
 
 # --- window ---
@@ -132,9 +140,10 @@ has "$T/err" "give one ROI"
 expect 2 "$A" roi $CT -o "$T/x.png"
 has "$T/err" "no ROI given"
 # --region SHAPE:NUMBERS, the spelling the viewer's journal writes, gives the same
-expect 0 "$A" roi $CT --region rect:10,20,19,24 --crop -o "$T/rc2.png" --json
+expect 0 "$A" roi $CT --rect 10,20,19,24 --crop -o "$T/rc1.mha"
+expect 0 "$A" roi $CT --region rect:10,20,19,24 --crop -o "$T/rc2.mha" --json
 has "$T/out" '"pixels": 50, "box": [10, 20, 19, 24]'
-cmp -s "$T/rc.png" "$T/rc2.png" && ok || bad "roi --region rect differs from --rect"
+cmp -s "$T/rc1.mha" "$T/rc2.mha" && ok || bad "roi --region rect differs from --rect"
 expect 0 "$A" roi $CT --region circle:64,64,2 --shape circle -o "$T/c.png" --json
 has "$T/out" '"pixels": 13'
 expect 0 "$A" roi $CT --region poly:0,0,4,0,4,4,0,4 --crop -o "$T/p.mha" --json
