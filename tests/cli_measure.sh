@@ -92,6 +92,53 @@ expect 0 "$A" measure angle "$T/sph.nii" --at 1,1,1 --a 5,1,1 --b 1,1,-7 --json
 num "$T/out" angle_deg 89.9999999 90.0000001
 expect 1 "$A" measure angle "$T/sph.nii" --at 1,1,1 --a 1,1,1 --b 1,2,1
 expect 2 "$A" measure distance "$T/sph.nii" --from 1,2 --to 3,4,5
+# points in patient mm say so (the viewer's journal lines): --from-ras, --at-ras ...
+expect 0 "$A" phantom sphere --size 16 --spacing 2 -o "$T/sph2.nii"
+expect 0 "$A" measure distance "$T/sph2.nii" --from 0,0,0 --to 3,4,12 --json
+num "$T/out" distance_mm 25.9999999 26.0000001
+expect 0 "$A" measure distance "$T/sph2.nii" --from 0,0,0 --to 3,4,12 --ras --json
+num "$T/out" distance_mm 12.9999999 13.0000001
+expect 0 "$A" measure distance "$T/sph2.nii" --from-ras 0,0,0 --to-ras 3,4,12 --json
+num "$T/out" distance_mm 12.9999999 13.0000001
+has "$T/out" '"to_ras": \[3, 4, 12\]'
+expect 0 "$A" measure angle "$T/sph2.nii" --at-ras 1,1,1 --a-ras 5,1,1 --b-ras 1,2,2 --json
+num "$T/out" angle_deg 89.9999999 90.0000001
+expect 2 "$A" measure distance "$T/sph2.nii" --from 0,0,0 --from-ras 0,0,0 --to 1,1,1
+has "$T/err" "not both"
+expect 2 "$A" measure angle "$T/sph2.nii" --at 1,1,1 --a 5,1,1
+has "$T/err" "\-\-b-ras"
+
+# every measure: --help names each field; a value beyond a field's range exits 2 naming it
+for m in "area bspline" "volume contours gap threshold mesh render az el size" \
+    "voxels threshold" "distance from to ras from-ras to-ras" \
+    "angle at a b ras at-ras a-ras b-ras"; do
+    set -- $m
+    sub=$1
+    shift
+    expect 0 "$A" measure "$sub" --help
+    has "$T/out" "usage: anamica measure $sub"
+    for f in "$@"; do has "$T/out" " --$f "; done
+done
+expect 2 "$A" measure area "$T/sph.nii" --bspline '1,1;2e6,1;3,3'
+has "$T/err" "\-\-bspline"
+expect 2 "$A" measure volume "$T/sph.nii" --contours "$T/sph.json" --gap 5000
+has "$T/err" "\-\-gap"
+expect 2 "$A" measure volume "$T/sph.nii" --contours "$T/sph.json" --render "$T/r.png" --el 91
+has "$T/err" "\-\-el"
+expect 2 "$A" measure voxels "$T/sph.nii" --threshold 0:1e31
+has "$T/err" "\-\-threshold"
+expect 2 "$A" measure voxels "$T/sph.nii"
+expect 2 "$A" measure distance "$T/sph.nii" --from 0,0,0 --to 0,0,2e6
+has "$T/err" "\-\-to"
+expect 2 "$A" measure angle "$T/sph.nii" --at 0,0,0 --a 1,0,0 --b-ras 0,0,2e7
+has "$T/err" "\-\-b-ras"
+# the lofted surface drawn, with the mesh written (-o is --mesh)
+expect 0 "$A" measure volume "$T/sph.nii" --contours "$T/sph.json" --render "$T/r.png" \
+    -o "$T/sph.stl" --az 30 --el 20
+has "$T/out" "volume 19"
+has "$T/out" "16128 triangles"
+head -c 8 "$T/r.png" | grep -q PNG && ok || bad "render PNG"
+[ -s "$T/sph.stl" ] && ok || bad "STL written"
 
 # compare: a region against itself is 0, different tissue is not similar
 if [ -f "$S/ch2.nii.gz" ]; then

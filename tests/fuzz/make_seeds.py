@@ -5,6 +5,7 @@ Every seed is a few KB at most; the DICOM seeds are CT_small.dcm and
 MR_small.dcm with the image cropped to 8x8 (header kept)."""
 import gzip
 import io
+import math
 import os
 import struct
 import zipfile
@@ -179,6 +180,25 @@ def seeds_calc():
         put("calc", f"e{i}", s.encode())
 
 
+def seeds_contour():
+    tri = "[[1, 2], [3, 4], [5, 0]]"
+    put("contour", "z2", f'{{"axis": "z", "contours": [{{"slice": 3, "points": {tri}}},\n'
+        f' {{"slice": 4, "points": [[1.5, 2.25], [3e0, 4], [5, -0.5], [2, 2]]}}]}}\n'.encode())
+    put("contour", "y1", f'{{"contours": [{{"points": {tri}, "slice": 0}}], "axis": "y"}}'
+        .encode())
+    put("contour", "keys", ('{"name": "ventricle \\"left\\"", "meta": {"by": [1, null, true,'
+                            f' false, {{"a": []}}]}}, "contours": [{{"slice": 7, "id": "x", '
+                            f'"points": {tri}}}]}}').encode())
+    put("contour", "gap", f'{{"contours": [{{"slice": 3, "points": {tri}}}, {{"slice": 5, '
+        f'"points": {tri}}}]}}'.encode())
+    put("contour", "bad", b'{"contours": [{"slice": 3, "points": [[1, 2], [3 4]]}]}')
+    put("contour", "circle", ('{"axis": "x", "contours": [' + ", ".join(
+        '{"slice": %d, "points": [%s]}' % (k, ", ".join(
+            "[%.4f, %.4f]" % (8 + 5 * math.cos(2 * math.pi * i / 12),
+                              8 + 5 * math.sin(2 * math.pi * i / 12)) for i in range(12)))
+        for k in range(4, 9)) + "]}").encode())
+
+
 for f in (seeds_nii, seeds_mha, seeds_dcm, seeds_png, seeds_npy, seeds_raw, seeds_menu,
-          seeds_calc):
+          seeds_calc, seeds_contour):
     f()

@@ -9,7 +9,7 @@
 set -u
 SECS=${1:-60}
 [ $# -gt 0 ] && shift
-TARGETS=${*:-"nii mha dcm png npy raw menu calc"}
+TARGETS=${*:-"nii mha dcm png npy raw menu calc contour"}
 CC=${FUZZ_CC:-clang}
 B=build-fuzz
 JOBS=${FUZZ_JOBS:-2}
@@ -46,7 +46,7 @@ maxlen() {
         dcm) echo 16384 ;;
         nii|mha|png|npy) echo 8192 ;;
         raw) echo 2048 ;;
-        menu|calc) echo 4096 ;;
+        menu|calc|contour) echo 4096 ;;
     esac
 }
 
