@@ -163,7 +163,7 @@ helps() {
 }
 helps probe --at
 helps profile --from --to --samples --plot-size
-helps hist --bins --range --rect --log --plot-size
+helps hist --bins --range --region --rect --log --plot-size
 expect 2 "$A" probe $S/CT_small.dcm --at 70000,1
 has "$T/err" "--at"
 expect 2 "$A" probe $S/CT_small.dcm --at 1.5,2
@@ -180,6 +180,13 @@ expect 2 "$A" hist $S/CT_small.dcm --rect 1,2,3
 has "$T/err" "--rect"
 expect 2 "$A" profile $S/CT_small.dcm --from 10,64 --to 20,64 --plot-size 20 -o "$T/p.png"
 has "$T/err" "--plot-size"
+# --region (the viewer's spelling) is the same rectangle as --rect; any shape
+expect 0 "$A" hist $S/CT_small.dcm --bins 4 --range -1000:1000 --region rect:0,0,9,9 --json
+has "$T/out" '"pixels": 100'
+expect 0 "$A" hist $S/CT_small.dcm --region circle:64,64,2 --json
+has "$T/out" '"pixels": 13'
+expect 2 "$A" hist $S/CT_small.dcm --region rect:0,0,9,9 --rect 0,0,9,9
+has "$T/err" "--rect"
 # the text columns hold the values of --json
 expect 0 "$A" hist $S/CT_small.dcm --bins 2 --range 0:2000
 has "$T/out" "^0 1000 "

@@ -14,11 +14,13 @@ static const OpField fields[] = {
       .help = "number of bins" },
     { .name = "range", .kind = OPF_RANGE, .min = -1e30, .max = 1e30,
       .rule = "min .. max of the pixels", .help = "the binned range LO:HI" },
-    /* text, not a ROI: the spelling X0,Y0,X1,Y1 predates the ROI kind's "rect:" */
-    { .name = "rect", .kind = OPF_TEXT, .unit = "pixels", .pick = OPP_PICKS_PX,
+    { .name = "region", .kind = OPF_ROI, .unit = "pixels", .pick = OPP_PICKS_PX,
       .rule = "the whole image",
-      .help = "only the pixels of the rectangle X0,Y0,X1,Y1 (corners included; the "
-              "viewer: the last two points placed)" },
+      .help = "only the pixels of this region: rect:X0,Y0,X1,Y1, circle:X,Y,R, poly:X,Y,..., "
+              "bspline:X,Y,... (the viewer: from the points placed)" },
+    /* the spelling before the ROI kind, kept for scripts */
+    { .name = "rect", .kind = OPF_TEXT, .unit = "pixels", .flags = OPF_CLI,
+      .help = "only the pixels of the rectangle X0,Y0,X1,Y1 (corners included)" },
     { .name = "log", .kind = OPF_FLAG, .help = "logarithmic count axis on the plot" },
     { .name = "plot-size", .kind = OPF_TEXT, .def = "480x320", .flags = OPF_CLI,
       .help = "size WxH in pixels of the plot written with -o" },
@@ -29,18 +31,25 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
 {
     const Img *im = in->img;
     uint8_t *mask = NULL;
-    const char *rect = op_str(a, "rect");
-    if (rect) {
-        Roi *roi;
+    Roi *roi = NULL;
+    const char *what = op_has(a, "region") ? "region" : "rect", *spec = op_str(a, what);
+    if (op_has(a, "region") && op_has(a, "rect")) {
+        return err_set(e, ERR_USAGE, "hist: give one region (--region and --rect both given)");
+    }
+    if (spec) {
+        /* --region: "SHAPE:NUMBERS", the shapes in RoiKind's order */
+        int nv;
+        const double *v = op_vec(a, "region", &nv);
+        RoiKind kind = v ? (RoiKind)(int)v[0] : ROI_RECT;
         size_t cnt;
-        int rc = roi_parse(&roi, ROI_RECT, rect, e);
+        int rc = roi_parse(&roi, kind, v ? strchr(spec, ':') + 1 : spec, e);
         if (!rc) {
             rc = roi_mask(&mask, &cnt, roi, im->w, im->h, e);
             roi_free(roi);
         }
         if (!rc && cnt == 0) {
             alloc_free(mask);
-            rc = err_set(e, ERR_RANGE, "--rect %s lies outside the %dx%d image", rect, im->w,
+            rc = err_set(e, ERR_RANGE, "--%s %s lies outside the %dx%d image", what, spec, im->w,
                          im->h);
         }
         if (rc) {
@@ -106,7 +115,7 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
 
 OP_DECLARE(hist) = {
     .name = "hist",
-    .summary = "histogram of a 2-D image or a rectangle of it, as numbers or a plot",
+    .summary = "histogram of a 2-D image or a region of it, as numbers or a plot",
     .usage = "IN",
     .details = "Values equal to HI count in the last bin; NaN and Inf are counted apart.\n"
                "-o PLOT.png | PLOT.six | - draws the plot; without -o or --json the bins\n"
