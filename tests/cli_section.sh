@@ -64,6 +64,18 @@ expect 1 "$A" section "$T/ramp.nii" --curve --points "1,1" -o "$T/c.png"
 has "$T/err" "at least 2"
 expect 2 "$A" section "$T/ramp.nii" --curve --points "1,1;x" -o "$T/c.png"
 head -c 4 "$T/c3.png" | grep -q PNG && ok || bad "surface PNG"
+# the viewer's op section_curve: the same section (section --curve is its old spelling)
+expect 0 "$A" section_curve "$T/ramp.nii" --axis axial --index 5 --points "1,1;6,1" --json \
+    -o "$T/c2.png"
+has "$T/out" '"width": 6, "height": 11,'
+has "$T/out" '"length_mm": 10,'
+expect 0 "$A" section_curve --help
+for f in --size --spacing --axis --index --points --depth --surface --az --el; do
+    has "$T/out" "$f "
+done
+grep -q -- "--normal" "$T/out" && bad "section_curve --help has --normal" || ok
+expect 2 "$A" section_curve "$T/ramp.nii" --points "1,1;6,1" --normal 0,0,1 -o "$T/x.png"
+has "$T/err" "normal"
 # cut-outs of a sphere
 expect 0 "$A" phantom sphere --size 24 -o "$T/sph.nii"
 expect 0 "$A" cutout "$T/sph.nii" --level 0 --plane 12,12,12,0,1,0 --az 40 --el 20 --size 64x64 \

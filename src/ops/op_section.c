@@ -11,8 +11,9 @@
 #include "op_vol.h"
 
 #define PLANE "curve=no"
-#define CURVE "curve=yes"
 
+/* One list for both ops: section_curve takes the tail from "size" on, so no
+ * field is written twice; section takes it all (--curve for the old spelling). */
 static const OpField fields[] = {
     { .name = "point", .kind = OPF_POINT, .dims = 3, .unit = "mm", .min = -1e6, .max = 1e6,
       .rule = "the crosshair; required on the command line", .pick = OPP_CROSS_RAS,
@@ -24,24 +25,27 @@ static const OpField fields[] = {
       .max = 360, .when = PLANE,
       .help = "A1,A2,B1,B2 instead of a normal: the template's azimuth and elevation, then "
               "the normal's in that screen frame (0,0,0,0: coronal, facing the viewer)" },
+    { .name = "curve", .kind = OPF_FLAG, .flags = OPF_CLI,
+      .help = "a curved section (as section_curve) through --points on the slice --axis "
+              "--index" },
+#define CURVE_FIELDS 4 /* section_curve's fields start here */
     { .name = "size", .kind = OPF_TEXT, .rule = "cover the intersection; 800x600 for --surface",
       .help = "exactly WxH pixels, centred on the intersection; with --surface, its size" },
     { .name = "spacing", .kind = OPF_NUMBER, .unit = "mm", .min = 0, .max = 100, .step = 0.25,
       .flags = OPF_POSITIVE, .rule = "the finest voxel spacing", .help = "pixel spacing" },
-    { .name = "curve", .kind = OPF_FLAG,
-      .help = "a curved section through --points on the slice --axis --index" },
     { .name = "axis", .kind = OPF_CHOICE, .choices = "axial|coronal|sagittal", .def = "axial",
-      .when = CURVE, .help = "the plane of the slice the points lie on" },
+      .help = "curved: the plane of the slice the points lie on" },
     { .name = "index", .kind = OPF_INTEGER, .min = 0, .max = 65535, .rule = "the middle slice",
-      .when = CURVE, .help = "that slice's voxel index" },
+      .help = "curved: that slice's voxel index" },
     { .name = "points", .kind = OPF_POINTS, .dims = 2, .unit = "pixels", .min = -65536,
-      .max = 65536, .pick = OPP_PICKS_PX, .when = CURVE,
-      .help = "X,Y;X,Y;... pixels of the slice as `anamica slice` shows it (radiological)" },
+      .max = 65536, .pick = OPP_PICKS_PX,
+      .help = "curved: X,Y;X,Y;... pixels of that slice as `anamica slice` shows it "
+              "(radiological)" },
     { .name = "depth", .kind = OPF_NUMBER, .unit = "mm", .min = 0, .max = 10000, .step = 5,
-      .flags = OPF_POSITIVE, .rule = "the whole volume", .when = CURVE,
-      .help = "swept along the slice normal, centred on the slice" },
-    { .name = "surface", .kind = OPF_PATH, .flags = OPF_CLI, .when = CURVE,
-      .help = "also render the curved surface in 3-D, textured: OUT3D.png or -" },
+      .flags = OPF_POSITIVE, .rule = "the whole volume",
+      .help = "curved: swept along the slice normal, centred on the slice" },
+    { .name = "surface", .kind = OPF_PATH, .flags = OPF_CLI,
+      .help = "curved: also render the surface in 3-D, textured: OUT3D.png or -" },
     { .name = "az", .kind = OPF_NUMBER, .unit = "degrees", .min = -360, .max = 360, .def = "0",
       .flags = OPF_CLI, .help = "--surface: view azimuth (as iso --render)" },
     { .name = "el", .kind = OPF_NUMBER, .unit = "degrees", .min = -90, .max = 90, .def = "0",
@@ -189,11 +193,11 @@ curved(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
 static int
 run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
 {
-    bool curve = op_flag(a, "curve");
+    bool curve = op_flag(a, "curve") || strcmp(a->op->name, "section_curve") == 0;
     if (!curve && (op_has(a, "surface") || op_has(a, "points") || op_has(a, "depth")
                    || op_given(a, "axis") || op_has(a, "index"))) {
         return err_set(e, ERR_USAGE, "--surface, --points, --depth, --axis and --index need "
-                       "--curve");
+                       "--curve (or section_curve)");
     }
     if ((op_given(a, "az") || op_given(a, "el")) && !op_has(a, "surface")) {
         return err_set(e, ERR_USAGE, "--az and --el need --curve --surface OUT");
@@ -221,6 +225,24 @@ OP_DECLARE(section) = {
                "the image has the arc length (mm) along x, the depth along y.  doc/sections.md",
     .fields = fields,
     .n_fields = sizeof fields / sizeof fields[0],
+    .in = OPI_VOLUME,
+    .res = OPR_IMAGE,
+    .flags = OP_OUT | OP_OUT_REQ | OP_WINDOW | OP_REPEAT | OP_THREADS | OP_LABELS,
+    .run = run,
+    .min_pos = 1,
+    .max_pos = OP_MAX_POS,
+};
+
+OP_DECLARE(section_curve) = {
+    .name = "section_curve",
+    .summary = "a curved section through the points placed on a slice (section --curve)",
+    .usage = "IN",
+    .details = "An open natural cubic spline through --points (pixels of the slice --axis\n"
+               "--index, radiological as `anamica slice` shows it) swept along the slice normal\n"
+               "through --depth mm; the image has the arc length (mm) along x, the depth along\n"
+               "y.  --surface renders the curved surface in 3-D.  doc/sections.md",
+    .fields = fields + CURVE_FIELDS,
+    .n_fields = sizeof fields / sizeof fields[0] - CURVE_FIELDS,
     .in = OPI_VOLUME,
     .res = OPR_IMAGE,
     .flags = OP_OUT | OP_OUT_REQ | OP_WINDOW | OP_REPEAT | OP_THREADS | OP_LABELS,
