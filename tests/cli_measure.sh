@@ -164,5 +164,25 @@ fi
 expect 2 "$A" compare "$T/sph.nii" --roi1 rect:1,1,5,5
 expect 2 "$A" compare "$T/sph.nii" --roi1 box:1,1,5,5 --roi2 rect:1,1,5,5
 expect 1 "$A" compare "$T/sph.nii" --roi1 rect:1,1,5,5 --roi2 circle:500,500,3
+# every field in --help; out-of-range values and a ROI given twice exit 2 naming the option
+expect 0 "$A" compare --help
+for f in --roi1 --roi2 --rect1 --rect2 --circle1 --circle2 --poly1 --poly2 --bspline1 \
+    --bspline2 --bins --index2 --plot-size; do
+    has "$T/out" "$f "
+done
+expect 2 "$A" compare "$T/sph.nii" --roi1 rect:1,1,5,5 --roi2 rect:1,1,5,5 --bins 5000
+has "$T/err" "--bins"
+expect 2 "$A" compare "$T/sph.nii" --roi1 rect:1,1,5,5 --roi2 rect:1,1,5,5 --index2 70000
+has "$T/err" "--index2"
+expect 2 "$A" compare "$T/sph.nii" --roi1 rect:1,1,5,5 --rect1 1,1,5,5 --roi2 rect:1,1,5,5
+has "$T/err" "--rect1"
+# a slice against itself (--index2), a polygon in the old X,Y;X,Y spelling; text output
+expect 0 "$A" compare "$T/sph.nii" --poly1 '8,8;40,8;40,40;8,40' --roi2 rect:8,8,39,39 \
+    --index 20 --index2 20 --json
+num "$T/out" metric 0 0.000001
+has "$T/out" '"roi1": {"kind": "polygon"'
+expect 0 "$A" compare "$T/sph.nii" --roi1 rect:8,8,40,40 --roi2 rect:0,0,10,10 --bins 8
+has "$T/out" "^# metric [0-9.]*: [a-z]* (below 0.5 is similar)"
+has "$T/out" "^# bin_lo bin_hi y y2"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
