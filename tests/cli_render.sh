@@ -24,13 +24,14 @@ has() {
 expect 0 "$A" render --help
 has "$T/out" "usage: anamica render IN"
 # --help names every field of both operations (from the table)
-for f in mode preset level width window view az el roll zoom perspective size step max-error \
-    preview cut no-shade depth rehearse entry target cut-size steps show-step delay play \
+for f in mode preset level width window view azimuth elevation roll zoom perspective size step \
+    max-error preview cut no-shade depth rehearse entry target cut-size steps show-step delay play \
     output json repeat threads; do
     has "$T/out" "--$f"
 done
 expect 0 "$A" rehearse --help
-for f in entry target cut-size steps show-step delay play mode preset level window size cut \
+for f in entry target cut-size width height steps show-step delay play mode preset level window \
+    size cut azimuth \
     output json threads; do
     has "$T/out" "--$f"
 done
@@ -184,7 +185,7 @@ for bad in "--steps 0" "--steps 1001" "--delay -1" "--el 91" "--zoom 0" "--previ
     expect 2 "$A" render "$T/sph.nii" --rehearse --entry 0,-15,0 --target 0,0,0 $bad -o "$T/x"
     has "$T/err" "${bad%% *}"
 done
-for bad in "--steps 0" "--show-step 0" "--delay 65536" "--az 361"; do
+for bad in "--steps 0" "--show-step 0" "--delay 65536" "--az 361" "--width 0" "--height 1001"; do
     expect 2 "$A" rehearse "$T/sph.nii" --entry 0,-15,0 --target 0,0,0 $bad -o "$T/x"
     has "$T/err" "${bad%% *}"
 done

@@ -12,15 +12,15 @@ OP_DECLARE(rehearse) = {
     .name = "rehearse",
     .summary = "surgery rehearsal: a channel cut in steps from an entry to a target",
     .usage = "IN",
-    .details = "A rectangular channel --cut-size W x H mm oriented along entry -> target,\n"
+    .details = "A rectangular channel --width x --height mm oriented along entry -> target,\n"
                "deepened in --steps N from the skin to the target, one rendered frame per step\n"
                "written as PREFIX_001.png ..., or, when -o ends in .apng, as the frames of one\n"
                "animated PNG (looping, --delay MS a frame; a viewer without APNG support shows\n"
                "step 1).  --play then shows the frames in place on the terminal.  Each step's\n"
                "depth and the intensity profile along the path (mm) are printed.  The picture\n"
                "options are render's (surface for a rehearsal).",
-    .fields = op_render_fields + OP_RENDER_REH_FIRST,
-    .n_fields = OP_RENDER_N_FIELDS - OP_RENDER_REH_FIRST,
+    .fields = op_rehearse_fields,
+    .n_fields = OP_REHEARSE_N_FIELDS,
     .in = OPI_VOLUME,
     .res = OPR_TEXT,
     .flags = OP_OUT | OP_OUT_REQ | OP_THREADS,

@@ -15,8 +15,71 @@
 
 #define HUGE_V 1e30
 
-/* render's own fields first; rehearse takes those from "entry" on. */
-const OpField op_render_fields[OP_RENDER_N_FIELDS] = {
+/* The fields both operations take, written once: the rehearsal's, then the
+ * picture's. */
+#define REHEARSAL_FIELDS \
+    { .name = "entry", .kind = OPF_POINT, .dims = 3, .unit = "mm", .min = -HUGE_V, \
+      .max = HUGE_V, .pick = OPP_PICK_LAST, .when = WHEN_REH, \
+      .help = "rehearsal: the entry point on the skin (patient mm, RAS)" }, \
+    { .name = "target", .kind = OPF_POINT, .dims = 3, .unit = "mm", .min = -HUGE_V, \
+      .max = HUGE_V, .pick = OPP_CROSS_RAS, .when = WHEN_REH, \
+      .help = "rehearsal: the target inside (patient mm, RAS)" }, \
+    { .name = "cut-size", .kind = OPF_TEXT, .unit = "mm", .alias = "rect", .when = WHEN_REH, \
+      .rule = CUT_SIZE_RULE, .help = "rehearsal: the channel's cross-section WxH (1 to 1000)" }, \
+    { .name = "steps", .kind = OPF_INTEGER, .min = 1, .max = 1000, .def = "8", \
+      .when = WHEN_REH, .help = "rehearsal: frames from the skin to the target" }, \
+    { .name = "show-step", .kind = OPF_INTEGER, .min = 1, .max = 1000, \
+      .rule = "every step (a frame each)", .when = WHEN_REH, \
+      .help = "rehearsal: render this step alone, as one picture (the viewer's PgDn)" }, \
+    { .name = "delay", .kind = OPF_INTEGER, .unit = "ms", .min = 0, .max = 65535, \
+      .def = "500", .flags = OPF_CLI, .when = WHEN_REH, \
+      .help = "rehearsal: each frame of an .apng and of --play shown MS ms" }, \
+    { .name = "play", .kind = OPF_FLAG, .flags = OPF_CLI, .when = WHEN_REH, \
+      .help = "rehearsal: then play the frames in place on the terminal (sixel, else " \
+              "character cells); standard output must be a terminal" }
+
+#define PICTURE_FIELDS \
+    { .name = "mode", .kind = OPF_CHOICE, .choices = "surface|transparent|mip", \
+      .rule = "the preset's; surface for a rehearsal", \
+      .help = "isovalue surface, transparent region boundaries, maximum intensity " \
+              "projection" }, \
+    { .name = "preset", .kind = OPF_CHOICE, .choices = "skin|bone|vessels|brain", \
+      .rule = "none: the mode's own (surface: a level 16% up the value range)", \
+      .help = "transfer function: HU for CT, else fractions of the largest value" }, \
+    { .name = "level", .kind = OPF_NUMBER, .min = -HUGE_V, .max = HUGE_V, \
+      .rule = "the preset's, else 16% up the value range", .when = "mode=surface", \
+      .help = "surface: the isovalue (scan units)" }, \
+    { .name = "window", .kind = OPF_RANGE, .min = -HUGE_V, .max = HUGE_V, \
+      .rule = "the preset's; mip: the value range", \
+      .help = "display window (mip) and the grey of cut walls, LO:HI" }, \
+    { .name = "view", .kind = OPF_CHOICE, .choices = "front|back|left|right|top|bottom", \
+      .def = "front", .help = "the side seen; --azimuth and --elevation turn from it" }, \
+    { .name = "azimuth", .kind = OPF_NUMBER, .unit = "degrees", .min = -360, .max = 360, \
+      .def = "0", .step = 15, .alias = "az", \
+      .help = "turn about the vertical (0 and elevation 0: the eye anterior, facing the " \
+              "face)" }, \
+    { .name = "elevation", .kind = OPF_NUMBER, .unit = "degrees", .min = -90, .max = 90, \
+      .def = "0", .step = 15, .alias = "el", .help = "tilt up (+) or down" }, \
+    { .name = "roll", .kind = OPF_NUMBER, .unit = "degrees", .min = -360, .max = 360, \
+      .def = "0", .step = 15, .help = "turn about the line of sight" }, \
+    { .name = "zoom", .kind = OPF_NUMBER, .min = 0, .max = 100, .def = "1", \
+      .flags = OPF_POSITIVE, .step = 0.25, .help = "1: the volume's bounding sphere fits" }, \
+    { .name = "perspective", .kind = OPF_FLAG, .help = "a perspective camera" }, \
+    { .name = "size", .kind = OPF_TEXT, .unit = "pixels", .def = "512x512", \
+      .help = "output WxH (1 to 16384 each)" }, \
+    { .name = "step", .kind = OPF_NUMBER, .unit = "mm", .min = 0, .max = 1000, \
+      .flags = OPF_POSITIVE, .rule = "the smallest voxel spacing", .step = 0.25, \
+      .help = "sample distance along the rays" }, \
+    { .name = "preview", .kind = OPF_INTEGER, .min = 1, .max = 64, .def = "1", \
+      .help = "one ray per KxK pixels" }, \
+    { .name = "cut", .kind = OPF_TEXT, .rule = "none", \
+      .help = "cut away voxels X0:X1,Y0:Y1,Z0:Z1 (inclusive; several joined by ';'); the " \
+              "walls are opaque and show the grey values inside" }, \
+    { .name = "no-shade", .kind = OPF_FLAG, .help = "no Phong shading" }
+
+#define WHEN_REH "rehearse=yes"
+#define CUT_SIZE_RULE "20x20"
+static const OpField render_fields[] = {
     { .name = "rehearse", .kind = OPF_FLAG,
       .help = "surgery rehearsal (the same as `anamica rehearse`): a channel from --entry "
               "toward --target, deepened in --steps frames" },
@@ -27,66 +90,28 @@ const OpField op_render_fields[OP_RENDER_N_FIELDS] = {
               "floor; 1: hardly visible)" },
     { .name = "depth", .kind = OPF_PATH, .flags = OPF_CLI, .when = "mode=mip",
       .help = "also write the depth of each ray's maximum (mm; .png near bright, .mha values)" },
-    /* from here on: rehearse's fields too */
-    { .name = "entry", .kind = OPF_POINT, .dims = 3, .unit = "mm", .min = -HUGE_V,
-      .max = HUGE_V, .pick = OPP_PICK_LAST, .when = "rehearse=yes",
-      .help = "rehearsal: the entry point on the skin (patient mm, RAS)" },
-    { .name = "target", .kind = OPF_POINT, .dims = 3, .unit = "mm", .min = -HUGE_V,
-      .max = HUGE_V, .pick = OPP_CROSS_RAS, .when = "rehearse=yes",
-      .help = "rehearsal: the target inside (patient mm, RAS)" },
-    { .name = "cut-size", .kind = OPF_TEXT, .unit = "mm", .def = "20x20", .alias = "rect",
-      .when = "rehearse=yes", .help = "rehearsal: the channel's cross-section WxH (1 to 1000)" },
-    { .name = "steps", .kind = OPF_INTEGER, .min = 1, .max = 1000, .def = "8",
-      .when = "rehearse=yes", .help = "rehearsal: frames from the skin to the target" },
-    { .name = "show-step", .kind = OPF_INTEGER, .min = 1, .max = 1000,
-      .rule = "every step (a frame each)", .when = "rehearse=yes",
-      .help = "rehearsal: render this step alone, as one picture (the viewer's PgDn)" },
-    { .name = "delay", .kind = OPF_INTEGER, .unit = "ms", .min = 0, .max = 65535, .def = "500",
-      .flags = OPF_CLI, .when = "rehearse=yes",
-      .help = "rehearsal: each frame of an .apng and of --play shown MS ms" },
-    { .name = "play", .kind = OPF_FLAG, .flags = OPF_CLI, .when = "rehearse=yes",
-      .help = "rehearsal: then play the frames in place on the terminal (sixel, else "
-              "character cells); standard output must be a terminal" },
-    /* the picture */
-    { .name = "mode", .kind = OPF_CHOICE, .choices = "surface|transparent|mip",
-      .rule = "the preset's; surface for a rehearsal",
-      .help = "isovalue surface, transparent region boundaries, maximum intensity projection" },
-    { .name = "preset", .kind = OPF_CHOICE, .choices = "skin|bone|vessels|brain",
-      .rule = "none: the mode's own (surface: a level 16% up the value range)",
-      .help = "transfer function: HU for CT, else fractions of the largest value" },
-    { .name = "level", .kind = OPF_NUMBER, .min = -HUGE_V, .max = HUGE_V,
-      .rule = "the preset's, else 16% up the value range", .when = "mode=surface",
-      .help = "surface: the isovalue (scan units)" },
     { .name = "width", .kind = OPF_NUMBER, .unit = "mm", .min = 0, .max = 1000, .def = "1.5",
       .flags = OPF_POSITIVE, .step = 0.5, .when = "mode=surface",
       .help = "surface: the transition width with --level" },
-    { .name = "window", .kind = OPF_RANGE, .min = -HUGE_V, .max = HUGE_V,
-      .rule = "the preset's; mip: the value range",
-      .help = "display window (mip) and the grey of cut walls, LO:HI" },
-    { .name = "view", .kind = OPF_CHOICE, .choices = "front|back|left|right|top|bottom",
-      .def = "front", .help = "the side seen; --az and --el turn from it" },
-    { .name = "az", .kind = OPF_NUMBER, .unit = "degrees", .min = -360, .max = 360, .def = "0",
-      .step = 15, .alias = "azimuth",
-      .help = "turn about the vertical (az 0 el 0: the eye anterior, facing the face)" },
-    { .name = "el", .kind = OPF_NUMBER, .unit = "degrees", .min = -90, .max = 90, .def = "0",
-      .step = 15, .alias = "elevation", .help = "tilt up (+) or down" },
-    { .name = "roll", .kind = OPF_NUMBER, .unit = "degrees", .min = -360, .max = 360,
-      .def = "0", .step = 15, .help = "turn about the line of sight" },
-    { .name = "zoom", .kind = OPF_NUMBER, .min = 0, .max = 100, .def = "1",
-      .flags = OPF_POSITIVE, .step = 0.25, .help = "1: the volume's bounding sphere fits" },
-    { .name = "perspective", .kind = OPF_FLAG, .help = "a perspective camera" },
-    { .name = "size", .kind = OPF_TEXT, .unit = "pixels", .def = "512x512",
-      .help = "output WxH (1 to 16384 each)" },
-    { .name = "step", .kind = OPF_NUMBER, .unit = "mm", .min = 0, .max = 1000,
-      .flags = OPF_POSITIVE, .rule = "the smallest voxel spacing", .step = 0.25,
-      .help = "sample distance along the rays" },
-    { .name = "preview", .kind = OPF_INTEGER, .min = 1, .max = 64, .def = "1",
-      .help = "one ray per KxK pixels" },
-    { .name = "cut", .kind = OPF_TEXT, .rule = "none",
-      .help = "cut away voxels X0:X1,Y0:Y1,Z0:Z1 (inclusive; several joined by ';'); the "
-              "walls are opaque and show the grey values inside" },
-    { .name = "no-shade", .kind = OPF_FLAG, .help = "no Phong shading" },
+    REHEARSAL_FIELDS,
+    PICTURE_FIELDS,
 };
+#undef WHEN_REH
+#undef CUT_SIZE_RULE
+
+/* rehearse: the channel also as --width and --height (the viewer's form) */
+#define WHEN_REH NULL
+#define CUT_SIZE_RULE "--width x --height"
+const OpField op_rehearse_fields[OP_REHEARSE_N_FIELDS] = {
+    REHEARSAL_FIELDS,
+    { .name = "width", .kind = OPF_NUMBER, .unit = "mm", .min = 1, .max = 1000, .def = "20",
+      .step = 1, .help = "the channel's width at the entry (with --height; or --cut-size)" },
+    { .name = "height", .kind = OPF_NUMBER, .unit = "mm", .min = 1, .max = 1000, .def = "20",
+      .step = 1, .help = "the channel's height at the entry" },
+    PICTURE_FIELDS,
+};
+_Static_assert(sizeof op_rehearse_fields / sizeof op_rehearse_fields[0] == OP_REHEARSE_N_FIELDS,
+               "OP_REHEARSE_N_FIELDS counts rehearse's fields");
 
 static double
 now(void)
@@ -162,8 +187,8 @@ setup_view(RenderJob *j, const OpArgs *a, Err *e)
     };
     int v = op_choice(a, "view");
     View *w = &j->o.view;
-    w->az = side[v < 0 ? 0 : v][0] + op_num(a, "az");
-    w->el = side[v < 0 ? 0 : v][1] + op_num(a, "el");
+    w->az = side[v < 0 ? 0 : v][0] + op_num(a, "azimuth");
+    w->el = side[v < 0 ? 0 : v][1] + op_num(a, "elevation");
     w->el = w->el > 90 ? 90 : (w->el < -90 ? -90 : w->el);
     w->roll = op_num(a, "roll");
     w->zoom = op_num(a, "zoom");
@@ -198,7 +223,8 @@ op_render_setup(RenderJob *j, const OpArgs *a, Vol *vol, int threads, Err *e)
     int mode = op_choice(a, "mode");
     TfSpec ts = { .preset = op_str(a, "preset"), .mode = mode,
                   .has_level = op_given(a, "level"), .level = op_num(a, "level"),
-                  .width = op_num(a, "width"), .has_window = op_given(a, "window") };
+                  .width = render_op ? op_num(a, "width") : 0,
+                  .has_window = op_given(a, "window") };
     if (!ts.preset && mode < 0) {
         if (!j->rehearse) {
             return err_set(e, ERR_USAGE, "--mode surface|transparent|mip (or --preset P) is "
@@ -237,8 +263,12 @@ op_render_setup(RenderJob *j, const OpArgs *a, Vol *vol, int threads, Err *e)
     if (!op_has(a, "target") || !(ta = op_vec(a, "target", &n))) {
         return err_set(e, ERR_USAGE, "--rehearse needs --target X,Y,Z (mm)");
     }
-    double rw, rh;
-    if (!parse_wxh(op_str(a, "cut-size"), 1, 1000, false, &rw, &rh)) {
+    double rw = 20, rh = 20;
+    if (!render_op && !op_given(a, "cut-size")) {
+        rw = op_num(a, "width");
+        rh = op_num(a, "height");
+    } else if (op_given(a, "cut-size")
+               && !parse_wxh(op_str(a, "cut-size"), 1, 1000, false, &rw, &rh)) {
         return err_set(e, ERR_USAGE, "--cut-size '%s' is not WxH (mm, 1 to 1000)",
                        op_str(a, "cut-size"));
     }
@@ -519,8 +549,8 @@ OP_DECLARE(render) = {
                "alone, bricks_seconds the brick grid.  --rehearse writes PREFIX_001.png ...,\n"
                "or one animated PNG when -o ends in .apng, and prints each step's depth and\n"
                "the intensity profile along the path (every 1 mm).  doc/vren.md",
-    .fields = op_render_fields,
-    .n_fields = OP_RENDER_N_FIELDS,
+    .fields = render_fields,
+    .n_fields = (int)(sizeof render_fields / sizeof render_fields[0]),
     .in = OPI_VOLUME,
     .res = OPR_IMAGE,
     .flags = OP_OUT | OP_OUT_REQ | OP_REPEAT | OP_THREADS | OP_LABELS,

@@ -22,12 +22,9 @@ typedef struct RenderJob {
     bool render_op;              /* render (with --depth, --max-error), not rehearse */
 } RenderJob;
 
-/* The fields both operations take: render's own first, then from
- * OP_RENDER_REH_FIRST on the rehearsal's and the picture's, which rehearse
- * takes too (so each is declared once). */
-#define OP_RENDER_N_FIELDS 26
-#define OP_RENDER_REH_FIRST 3
-extern const OpField op_render_fields[OP_RENDER_N_FIELDS];
+/* rehearse's fields (op_render.c writes each shared field once, for both). */
+#define OP_REHEARSE_N_FIELDS 24
+extern const OpField op_rehearse_fields[OP_REHEARSE_N_FIELDS];
 
 /* Checks a's values together and sets j up for vol (ERR_USAGE for a clash,
  * ERR_RANGE for a rehearsal plan the volume cannot have). */
