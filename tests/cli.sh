@@ -135,6 +135,27 @@ has "$T/out" '"dims": \[32, 32, 32\]'
 expect 0 "$A" phantom shepp-logan --size 48 -o "$T/sl.mha"
 expect 2 "$A" phantom cube -o "$T/x.nii"
 
+# slice, info and phantom from the operation table: --help names every field, and
+# a value beyond a field's range exits 2 naming the option
+expect 0 "$A" slice --help
+for o in axis index neurological radiological zoom native output window no-labels json; do
+    has "$T/out" "--$o"
+done
+expect 0 "$A" phantom --help
+for o in size spacing output json; do has "$T/out" "--$o"; done
+expect 0 "$A" info --help
+for o in frame raw json; do has "$T/out" "--$o"; done
+expect 2 "$A" slice $S/ch2.nii.gz --zoom 65 -o "$T/x.png"
+has "$T/err" "--zoom '65' is out of range"
+expect 2 "$A" slice $S/ch2.nii.gz --index 70000 -o "$T/x.png"
+has "$T/err" "--index"
+expect 2 "$A" phantom sphere --size 1 -o "$T/x.nii"
+has "$T/err" "--size '1' is out of range: 2 .. 1024"
+expect 2 "$A" phantom sphere --spacing 0 -o "$T/x.nii"
+has "$T/err" "--spacing"
+expect 2 "$A" info $S/ch2.nii.gz --frame 1000001
+has "$T/err" "--frame"
+
 # errors: one line naming the file, exit 1; usage errors exit 2
 expect 1 "$A" info "$T/does-not-exist.nii"
 has "$T/err" "does-not-exist.nii"
