@@ -26,7 +26,7 @@
       .help = "rehearsal: the target inside (patient mm, RAS)" }, \
     { .name = "cut-size", .kind = OPF_TEXT, .unit = "mm", .alias = "rect", .when = WHEN_REH, \
       .rule = CUT_SIZE_RULE, .help = "rehearsal: the channel's cross-section WxH (1 to 1000)" }, \
-    { .name = "steps", .kind = OPF_INTEGER, .min = 1, .max = 1000, .def = "8", \
+    { .name = "steps", .kind = OPF_INTEGER, .min = 1, .max = 1000, .def = "5", \
       .when = WHEN_REH, .help = "rehearsal: frames from the skin to the target" }, \
     { .name = "show-step", .kind = OPF_INTEGER, .min = 1, .max = 1000, \
       .rule = "every step (a frame each)", .when = WHEN_REH, \
@@ -288,6 +288,20 @@ op_render_setup(RenderJob *j, const OpArgs *a, Vol *vol, int threads, Err *e)
 
 static const char *const mode_names[] = { "surface", "transparent", "mip" };
 
+/* s as a JSON string (control bytes as '?'). */
+static void
+put_jstr(FILE *fp, const char *s)
+{
+    fputc('"', fp);
+    for (const char *c = s ? s : ""; *c; c++) {
+        if (*c == '"' || *c == '\\') {
+            fputc('\\', fp);
+        }
+        fputc((unsigned char)*c < 0x20 ? '?' : *c, fp);
+    }
+    fputc('"', fp);
+}
+
 /* One picture: the view (or one rehearsal step) into res (IMAGE). */
 static int
 picture(OpResult *res, const OpArgs *a, RenderJob *j, Vol *vol, const VrenBricks *bricks,
@@ -379,7 +393,9 @@ picture(OpResult *res, const OpArgs *a, RenderJob *j, Vol *vol, const VrenBricks
         free(js);
         return err_set(e, ERR_NOMEM, "render: out of memory");
     }
-    PUT(jf, "\"mode\": \"%s\"", mode_names[o->tf.mode]);
+    PUT(jf, "\"file\": ");
+    put_jstr(jf, a->n_pos > 0 ? a->pos[0] : NULL);
+    PUT(jf, ", \"mode\": \"%s\"", mode_names[o->tf.mode]);
     PUT(tf, "%s %s az %.0f el %.0f %dx%d\n", mode_names[o->tf.mode],
         op_str(a, "preset") ? op_str(a, "preset") : "", o->view.az, o->view.el, im->w, im->h);
     if (j->rehearse) {
@@ -445,14 +461,9 @@ rehearse_all(OpResult *res, const OpArgs *a, RenderJob *j, Vol *vol, Progress *p
             break;
         }
         bool apng = op_frames_apng(fr);
-        PUT(jf, "%s{\"step\": %d, \"depth_mm\": %.3f, \"frame\": \"", s > 1 ? ", " : "", s, d);
-        for (const char *c = path; *c; c++) {
-            if (*c == '"' || *c == '\\') {
-                fputc('\\', jf);
-            }
-            fputc((unsigned char)*c < 0x20 ? '?' : *c, jf);
-        }
-        PUT(jf, "\"%s", apng ? "" : "}");
+        PUT(jf, "%s{\"step\": %d, \"depth_mm\": %.3f, \"frame\": ", s > 1 ? ", " : "", s, d);
+        put_jstr(jf, path);
+        PUT(jf, "%s", apng ? "" : "}");
         if (apng) {
             PUT(jf, ", \"index\": %d}", s);
         }
