@@ -7,14 +7,21 @@ pass=0
 fail=0
 ok() { pass=$((pass + 1)); }
 bad() { fail=$((fail + 1)); echo "FAIL tui: $*"; }
+# Never a silent pass: without tmux the suite cannot run, which is a failure.
 if ! command -v tmux >/dev/null 2>&1; then
-    echo "SKIP tui: tmux not installed"
-    echo "0 passed, 0 failed"
-    exit 0
+    echo "FAIL tui: tmux not installed (sh .ci/deps test installs it; make check does)"
+    echo "0 passed, 1 failed"
+    exit 1
 fi
+# A tmux server of its own, kept up between sessions (exit-empty off): on a
+# shared server, or one that exits with its last session, a kill-session
+# followed by new-session can meet a server going down ("server exited
+# unexpectedly", then every check of that session fails).
 T=$(mktemp -d "${TMPDIR:-/tmp}/anamica-tui.XXXXXX")
+tmux() { command tmux -S "$T/tmux.socket" "$@"; }
+tmux start-server \; set-option -s exit-empty off
 S="anamica-test-$$"
-trap 'tmux kill-session -t "$S" 2>/dev/null; rm -rf "$T"' EXIT
+trap 'tmux kill-server 2>/dev/null; rm -rf "$T"' EXIT
 screen() { tmux capture-pane -p -t "$S"; }
 # waitfor TEXT: polls the screen up to 10 s
 waitfor() {
