@@ -24,6 +24,7 @@ static const struct {
 
 static int n_pass, n_fail, n_skip;
 static bool case_failed, case_skipped;
+static long case_checks;   /* checks the running case has made */
 static const char *case_name = "?";
 static char tmpdir[256];
 static char sample_dir[1024] = "samples";
@@ -32,8 +33,14 @@ void
 t_case_run(void (*fn)(void), const char *name)
 {
     case_failed = case_skipped = false;
+    case_checks = 0;
     case_name = name;
     fn();
+    if (!case_failed && !case_skipped && case_checks == 0) {
+        /* a case that checks nothing proves nothing: never a silent pass */
+        printf("%s: ran no checks\n", name);
+        case_failed = true;
+    }
     if (case_failed) {
         n_fail++;
         printf("FAIL %s\n", name);
@@ -66,6 +73,7 @@ t_fail(const char *file, int line, const char *fmt, ...)
 void
 t_check(bool ok, const char *expr, const char *file, int line)
 {
+    case_checks++;
     if (!ok) {
         t_fail(file, line, "%s: false", expr);
     }
@@ -74,6 +82,7 @@ t_check(bool ok, const char *expr, const char *file, int line)
 void
 t_near(double got, double want, double tol, const char *expr, const char *file, int line)
 {
+    case_checks++;
     double d = got - want;
     if (!(d <= tol && d >= -tol)) {
         t_fail(file, line, "%s: got %.9g, want %.9g +- %.3g", expr, got, want, tol);
@@ -83,6 +92,7 @@ t_near(double got, double want, double tol, const char *expr, const char *file, 
 void
 t_eq_int(long long got, long long want, const char *expr, const char *file, int line)
 {
+    case_checks++;
     if (got != want) {
         t_fail(file, line, "%s: got %lld, want %lld", expr, got, want);
     }
@@ -91,6 +101,7 @@ t_eq_int(long long got, long long want, const char *expr, const char *file, int 
 void
 t_eq_str(const char *got, const char *want, const char *expr, const char *file, int line)
 {
+    case_checks++;
     if (!got || !want || strcmp(got, want) != 0) {
         t_fail(file, line, "%s: got \"%s\", want \"%s\"", expr, got ? got : "(null)",
                want ? want : "(null)");
@@ -100,6 +111,7 @@ t_eq_str(const char *got, const char *want, const char *expr, const char *file, 
 void
 t_contains(const char *hay, const char *needle, const char *expr, const char *file, int line)
 {
+    case_checks++;
     if (!hay || !strstr(hay, needle)) {
         t_fail(file, line, "%s: \"%s\" does not contain \"%s\"", expr, hay ? hay : "(null)",
                needle);
@@ -167,6 +179,27 @@ main(int argc, char **argv)
         return 2;
     }
     int n_groups = (int)(sizeof groups / sizeof groups[0]);
+    /* every name on the command line must be a group: a typo runs nothing */
+    int n_unknown = 0;
+    for (int a = 1; a < argc; a++) {
+        int g = 0;
+        while (g < n_groups && strcmp(argv[a], groups[g].name) != 0) {
+            g++;
+        }
+        if (g == n_groups) {
+            printf("unknown test group '%s'; the groups:", argv[a]);
+            for (g = 0; g < n_groups; g++) {
+                printf(" %s", groups[g].name);
+            }
+            printf("\n");
+            n_unknown++;
+        }
+    }
+    if (n_unknown) {
+        rmdir(tmpdir);
+        printf("0 passed, %d failed\n", n_unknown);
+        return 2;
+    }
     for (int g = 0; g < n_groups; g++) {
         bool want = argc < 2;
         for (int a = 1; a < argc; a++) {

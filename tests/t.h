@@ -2,10 +2,11 @@
  *
  * Each tests/t_NAME.c defines `void t_NAME(void)` (found by the Makefile, no
  * table to edit) which runs its cases with T_RUN(fn).  A case passes when
- * none of its checks fail; a failed check prints file:line, the expression,
+ * it makes at least one check and none fails (a case that makes no check and
+ * is not skipped fails); a failed check prints file:line, the expression,
  * and the values got and wanted.  The run ends with "N passed, N failed".
  *   build/tests/run            all groups
- *   build/tests/run nii dcm    some groups
+ *   build/tests/run nii dcm    some groups (an unknown name fails: exit 2)
  */
 #ifndef ANAMICA_T_H
 #define ANAMICA_T_H

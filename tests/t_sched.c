@@ -1,6 +1,12 @@
 /* Tests of the job scheduler: results once, FIFO pool, cancel queued and
- * running jobs, 1000 random cancels, the wake pipe, shutdown. */
+ * running jobs, 1000 random cancels, the wake pipe, shutdown.
+ *
+ * No outcome depends on timing: a job that must be running when the test
+ * acts waits at a Gate, and the test waits for it to arrive there (explicit
+ * synchronisation, never a sleep long enough "on this machine"). */
+#include <errno.h>
 #include <poll.h>
+#include <pthread.h>
 #include <stdatomic.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -16,6 +22,14 @@
 static atomic_int n_ctx_new, n_ctx_free, n_res_new, n_res_free, n_part_new, n_part_free;
 static atomic_int n_runs;
 
+/* A gate jobs wait at until the test opens it or the job is cancelled. */
+typedef struct Gate {
+    pthread_mutex_t mu;
+    pthread_cond_t cv;
+    int arrived;        /* jobs that have reached it */
+    bool open;
+} Gate;
+
 typedef struct TJob {
     int units;          /* progress units, each a sleep */
     int sleep_us;
@@ -23,6 +37,8 @@ typedef struct TJob {
     bool ignore_cancel; /* returns OK with a result even when cancelled */
     int fail;           /* return this code (ERR_OK: succeed) */
     int *ran;           /* set to 1 when run starts (may be NULL) */
+    Gate *gate;         /* waits there after gate_after units (may be NULL) */
+    int gate_after;
 } TJob;
 
 static void
@@ -30,6 +46,77 @@ t_sleep_us(long us)
 {
     struct timespec ts = { us / 1000000, (us % 1000000) * 1000 };
     nanosleep(&ts, NULL);
+}
+
+static void
+gate_init(Gate *g)
+{
+    pthread_mutex_init(&g->mu, NULL);
+    pthread_cond_init(&g->cv, NULL);
+    g->arrived = 0;
+    g->open = false;
+}
+
+static void
+gate_destroy(Gate *g)
+{
+    pthread_cond_destroy(&g->cv);
+    pthread_mutex_destroy(&g->mu);
+}
+
+static void
+gate_open(Gate *g)
+{
+    pthread_mutex_lock(&g->mu);
+    g->open = true;
+    pthread_cond_broadcast(&g->cv);
+    pthread_mutex_unlock(&g->mu);
+}
+
+static struct timespec
+t_deadline(long ms)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_REALTIME, &ts);
+    ts.tv_sec += ms / 1000;
+    ts.tv_nsec += (ms % 1000) * 1000000L;
+    if (ts.tv_nsec >= 1000000000L) {
+        ts.tv_sec++;
+        ts.tv_nsec -= 1000000000L;
+    }
+    return ts;
+}
+
+/* The job side: counts itself in, then waits until the gate opens or the job
+ * is cancelled.  A cancel sets a flag nothing signals, so the wait looks at
+ * it every millisecond; the outcome never depends on that period. */
+static void
+gate_pass(Gate *g, Progress *pg)
+{
+    pthread_mutex_lock(&g->mu);
+    g->arrived++;
+    pthread_cond_broadcast(&g->cv);
+    while (!g->open && !progress_cancelled(pg)) {
+        struct timespec ts = t_deadline(1);
+        pthread_cond_timedwait(&g->cv, &g->mu, &ts);
+    }
+    pthread_mutex_unlock(&g->mu);
+}
+
+/* The test side: waits until n jobs have reached the gate; false if that
+ * has not happened after 60 s (a broken scheduler fails, never hangs). */
+static bool
+gate_wait_arrived(Gate *g, int n)
+{
+    struct timespec ts = t_deadline(60000);
+    int rc = 0;
+    pthread_mutex_lock(&g->mu);
+    while (g->arrived < n && rc != ETIMEDOUT) {
+        rc = pthread_cond_timedwait(&g->cv, &g->mu, &ts);
+    }
+    bool ok = g->arrived >= n;
+    pthread_mutex_unlock(&g->mu);
+    return ok;
 }
 
 static void
@@ -61,7 +148,13 @@ tjob_run(void **out, void *ctx, Progress *pg, Err *e)
     /* a partial output, as a real kernel would have */
     int *part = malloc(sizeof *part * (size_t)(t->units + 1));
     atomic_fetch_add(&n_part_new, 1);
-    for (int i = 0; i < t->units; i++) {
+    for (int i = 0; i < t->units || (t->gate && i == t->gate_after); i++) {
+        if (t->gate && i == t->gate_after) {
+            gate_pass(t->gate, pg);
+            if (i == t->units) {
+                break;
+            }
+        }
         part[i] = i;
         if (t->sleep_us) {
             t_sleep_us(t->sleep_us);
@@ -97,6 +190,20 @@ tjob_new(const char *name, int units, int sleep_us, int value)
     return j;
 }
 
+/* A job of `units` quick units that waits at g after `after` of them. */
+static Job *
+tjob_gated(const char *name, int units, int value, Gate *g, int after)
+{
+    TJob *t = calloc(1, sizeof *t);
+    t->units = units;
+    t->value = value;
+    t->gate = g;
+    t->gate_after = after;
+    atomic_fetch_add(&n_ctx_new, 1);
+    Err e;
+    return job_new(name, tjob_run, t, tjob_free, tres_free, &e);
+}
+
 static TJob *
 tjob_ctx_new(int units, int sleep_us, int value)
 {
@@ -127,27 +234,6 @@ counters_balanced(void)
     T_EQ(atomic_load(&n_ctx_free), atomic_load(&n_ctx_new));
     T_EQ(atomic_load(&n_res_free), atomic_load(&n_res_new));
     T_EQ(atomic_load(&n_part_free), atomic_load(&n_part_new));
-}
-
-/* Polls until j is RUNNING (or 5 s pass); true when it is. */
-static bool
-wait_running(Job *j)
-{
-    for (int i = 0; i < 5000; i++) {
-        if (job_state(j) == JOB_RUNNING && progress_fraction(job_progress(j)) > 0) {
-            return true;
-        }
-        t_sleep_us(1000);
-    }
-    return false;
-}
-
-static double
-now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
 static void
@@ -253,13 +339,16 @@ cancel_queued_and_running(void)
     Err e;
     T_EQ(sched_new(&s, 1, &e), ERR_OK);
     int ran_b = 0;
-    Job *a = tjob_new("long", 10000, 1000, 1);
+    Gate g;
+    gate_init(&g);
+    Job *a = tjob_gated("long", 10000, 1, &g, 1);   /* the one worker waits in a */
     TJob *tb = tjob_ctx_new(5, 0, 2);
     tb->ran = &ran_b;
     Job *b = job_new("queued", tjob_run, tb, tjob_free, tres_free, &e);
     T_EQ(sched_submit(s, a, &e), ERR_OK);
     T_EQ(sched_submit(s, b, &e), ERR_OK);
-    T_CHECK(wait_running(a));
+    T_CHECK(gate_wait_arrived(&g, 1));
+    T_EQ(job_state(a), JOB_RUNNING);
     T_EQ(job_state(b), JOB_QUEUED);
 
     /* queued: removed at once, never runs, its context freed */
@@ -273,14 +362,12 @@ cancel_queued_and_running(void)
     T_CHECK(c == b);
     job_unref(c);
 
-    /* running: the flag is set and the job ends within a unit or two */
-    double t0 = now_s();
+    /* running: the flag is set and the job ends at its next unit */
     T_CHECK(sched_cancel(s, a));
     sched_wait_idle(s);
-    T_CHECK(now_s() - t0 < 2.0);
     T_EQ(job_state(a), JOB_CANCELLED);
     T_EQ(job_err(a)->code, ERR_CANCELLED);
-    T_CHECK(atomic_load(&job_progress(a)->done) < 10000);
+    T_EQ(atomic_load(&job_progress(a)->done), 2);
     T_CHECK(job_take_result(a) == NULL);
     T_CHECK(!sched_cancel(s, b) || job_state(b) == JOB_CANCELLED);
     c = sched_completed_pop(s);
@@ -292,6 +379,7 @@ cancel_queued_and_running(void)
     job_unref(a);
     job_unref(b);
     sched_free(s);
+    gate_destroy(&g);
     counters_balanced();
 }
 
@@ -304,11 +392,15 @@ cancel_ignored_result_freed(void)
     Sched *s;
     Err e;
     T_EQ(sched_new(&s, 1, &e), ERR_OK);
-    TJob *t = tjob_ctx_new(40, 1000, 5);
+    Gate g;
+    gate_init(&g);
+    TJob *t = tjob_ctx_new(40, 0, 5);
     t->ignore_cancel = true;
+    t->gate = &g;
+    t->gate_after = 1;
     Job *j = job_new("stubborn", tjob_run, t, tjob_free, tres_free, &e);
     T_EQ(sched_submit(s, j, &e), ERR_OK);
-    T_CHECK(wait_running(j));
+    T_CHECK(gate_wait_arrived(&g, 1));
     T_CHECK(sched_cancel(s, j));
     sched_wait_idle(s);
     T_EQ(job_state(j), JOB_CANCELLED);
@@ -322,6 +414,7 @@ cancel_ignored_result_freed(void)
     job_unref(c);
     job_unref(j);
     sched_free(s);
+    gate_destroy(&g);
     counters_balanced();
 }
 
@@ -357,9 +450,13 @@ t_rand(uint32_t *seed)
     return (*seed >> 16) & 0x7fff;
 }
 
-/* 1000 jobs, cancelled at random points (fixed seed): every job arrives once,
- * a job whose cancel returned true is CANCELLED, no cancelled job yields a
- * result, the results that arrive are right, nothing leaks. */
+/* 1000 jobs, cancelled and let go at random points (fixed seed).  Each job
+ * waits at its own gate until the test lets it go, so a cancel before that
+ * finds it queued or waiting: it must succeed and the job must end
+ * CANCELLED.  A cancel after the release may come too late (it then returns
+ * false).  Every job arrives once, it ends CANCELLED exactly when a cancel of
+ * it returned true (else DONE, with the right result), nothing leaks, and
+ * how many jobs are sure to end each way follows from the seed alone. */
 static void
 thousand_random_cancels(void)
 {
@@ -369,26 +466,41 @@ thousand_random_cancels(void)
     T_EQ(sched_new(&s, 3, &e), ERR_OK);
     enum { N = 1000 };
     static Job *jobs[N];
-    static bool cancelled[N];
+    static Gate gates[N];
+    static bool cancelled[N], released[N], sure[N], tried[N];
     uint32_t seed = 12345;
 #define T_RAND() t_rand(&seed)
+    int refused = 0;
     for (int i = 0; i < N; i++) {
+        gate_init(&gates[i]);
+        cancelled[i] = released[i] = sure[i] = tried[i] = false;
         int units = (int)(T_RAND() % 8);
-        jobs[i] = tjob_new("rnd", units, 100 + (int)(T_RAND() % 200), i);
-        cancelled[i] = false;
+        jobs[i] = tjob_gated("rnd", units, i, &gates[i], (int)(T_RAND() % (unsigned)(units + 1)));
         T_EQ(sched_submit(s, jobs[i], &e), ERR_OK);
         if (T_RAND() % 2) {
             int k = (int)(T_RAND() % (unsigned)(i + 1));
-            cancelled[k] = sched_cancel(s, jobs[k]) || cancelled[k];
+            bool ok = sched_cancel(s, jobs[k]);
+            if (!released[k]) {
+                refused += !ok;   /* held back by its gate: a cancel cannot fail */
+                sure[k] = true;
+            }
+            tried[k] = true;
+            cancelled[k] = ok || cancelled[k];
         }
-        if (T_RAND() % 8 == 0) {
-            t_sleep_us(T_RAND() % 500);
+        if (T_RAND() % 3 == 0) {
+            int k = (int)(T_RAND() % (unsigned)(i + 1));
+            released[k] = true;
+            gate_open(&gates[k]);
         }
         if (T_RAND() % 50 == 0) {
             sched_wake_drain(s);   /* the UI drains at random times */
         }
     }
+    for (int i = 0; i < N; i++) {
+        gate_open(&gates[i]);
+    }
     sched_wait_idle(s);
+    T_EQ(refused, 0);
     int n_pop = 0, n_can = 0, n_done = 0, bad = 0;
     Job *j;
     while ((j = sched_completed_pop(s))) {
@@ -413,13 +525,19 @@ thousand_random_cancels(void)
     T_EQ(n_pop, N);
     T_EQ(n_can + n_done, N);
     T_EQ(bad, 0);
-    int wrong = 0;
+    int wrong = 0, n_sure = 0, n_never = 0;
     for (int i = 0; i < N; i++) {
-        wrong += cancelled[i] && job_state(jobs[i]) != JOB_CANCELLED;
+        JobState want = cancelled[i] ? JOB_CANCELLED : JOB_DONE;
+        wrong += job_state(jobs[i]) != want;
+        n_sure += sure[i];
+        n_never += !tried[i];
         job_unref(jobs[i]);
+        gate_destroy(&gates[i]);
     }
     T_EQ(wrong, 0);
-    T_CHECK(n_can > 100 && n_done > 100);   /* both outcomes were exercised */
+    T_CHECK(n_can >= n_sure && n_done >= n_never);
+    /* both outcomes are exercised, whatever the timing */
+    T_CHECK(n_sure > 100 && n_never > 100);
     sched_free(s);
     counters_balanced();
 #undef T_RAND
@@ -434,15 +552,17 @@ wake_pipe_one_byte_per_job(void)
     T_EQ(sched_new(&s, 2, &e), ERR_OK);
     struct pollfd p = { sched_wake_fd(s), POLLIN, 0 };
     T_EQ(poll(&p, 1, 0), 0);                      /* nothing finished yet */
-    Job *hold = tjob_new("hold", 2000, 1000, 0);
+    Gate g;
+    gate_init(&g);
+    Job *hold = tjob_gated("hold", 2000, 0, &g, 1);
     T_EQ(sched_submit(s, hold, &e), ERR_OK);
     for (int i = 0; i < 49; i++) {
         Job *j = tjob_new("w", 1, 100, i);
         T_EQ(sched_submit(s, j, &e), ERR_OK);
         job_unref(j);
     }
-    T_CHECK(wait_running(hold));
-    sched_cancel(s, hold);
+    T_CHECK(gate_wait_arrived(&g, 1));
+    T_CHECK(sched_cancel(s, hold));
     sched_wait_idle(s);
     T_EQ(poll(&p, 1, 1000), 1);
     T_CHECK(p.revents & POLLIN);
@@ -461,6 +581,7 @@ wake_pipe_one_byte_per_job(void)
     T_EQ(job_state(hold), JOB_CANCELLED);
     job_unref(hold);
     sched_free(s);
+    gate_destroy(&g);
     counters_balanced();
 }
 
@@ -471,16 +592,16 @@ shutdown_with_jobs_running(void)
     Sched *s;
     Err e;
     T_EQ(sched_new(&s, 2, &e), ERR_OK);
+    Gate g;   /* never opened: only the cancel of sched_free lets the two go */
+    gate_init(&g);
     Job *jobs[10];
     for (int i = 0; i < 10; i++) {
-        jobs[i] = tjob_new("forever", 100000, 1000, i);
+        jobs[i] = tjob_gated("forever", 100000, i, &g, 1);
         T_EQ(sched_submit(s, jobs[i], &e), ERR_OK);
     }
-    T_CHECK(wait_running(jobs[0]));
-    T_CHECK(wait_running(jobs[1]));
-    double t0 = now_s();
+    T_CHECK(gate_wait_arrived(&g, 2));
     sched_free(s);
-    T_CHECK(now_s() - t0 < 2.0);
+    gate_destroy(&g);
     int n_can = 0;
     for (int i = 0; i < 10; i++) {
         n_can += job_state(jobs[i]) == JOB_CANCELLED;
@@ -499,18 +620,20 @@ snapshot_of_a_running_job(void)
     Sched *s;
     Err e;
     T_EQ(sched_new(&s, 1, &e), ERR_OK);
-    Job *a = tjob_new("render volume", 400, 1000, 1);
+    Gate g;
+    gate_init(&g);
+    Job *a = tjob_gated("render volume", 400, 1, &g, 1);   /* held at 1 of 400 */
     Job *b = tjob_new("filter slice", 1, 0, 2);
     T_EQ(sched_submit(s, a, &e), ERR_OK);
     T_EQ(sched_submit(s, b, &e), ERR_OK);
-    T_CHECK(wait_running(a));
-    t_sleep_us(20000);
+    T_CHECK(gate_wait_arrived(&g, 1));
+    t_sleep_us(20000);   /* at least 20 ms go by while a runs */
     SchedInfo rows[1];
     T_EQ(sched_snapshot(s, rows, 1), 2);          /* tells the caller there are 2 */
     T_STREQ(rows[0].name, "render volume");
     T_EQ(rows[0].state, JOB_RUNNING);
-    T_CHECK(rows[0].fraction > 0 && rows[0].fraction < 1);
-    T_CHECK(rows[0].elapsed_s > 0.01 && rows[0].elapsed_s < 5);
+    T_NEAR(rows[0].fraction, 1.0 / 400, 1e-12);
+    T_CHECK(rows[0].elapsed_s >= 0.02 && rows[0].elapsed_s < 3600);
     SchedInfo two[2];
     T_EQ(sched_snapshot(s, two, 2), 2);
     T_EQ(two[1].state, JOB_QUEUED);
@@ -527,6 +650,7 @@ snapshot_of_a_running_job(void)
     job_unref(a);
     job_unref(b);
     sched_free(s);
+    gate_destroy(&g);
     counters_balanced();
 }
 
