@@ -282,7 +282,7 @@ functions_match_the_filters(void)
         return;
     }
     Img *f = NULL, *o = run1("b = a + sobel(a)", a, NULL, &e);
-    T_EQ(filt_sobel(&f, a, FILT_SOBEL_MAG, &e), ERR_OK);
+    T_EQ(filt_sobel(&f, a, FILT_SOBEL_MAG, 1, &e), ERR_OK);
     size_t n = 16 * 12, bad = 0;
     for (size_t i = 0; o && f && i < n; i++) {
         bad += o->data[i] != (float)((double)a->data[i] + f->data[i]);
@@ -302,14 +302,14 @@ functions_match_the_filters(void)
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         f = NULL;
         switch (cases[c].which) {
-        case 1: filt_sobel(&f, a, FILT_SOBEL_X, &e); break;
-        case 2: filt_sobel(&f, a, FILT_SOBEL_Y, &e); break;
-        case 3: filt_gauss(&f, a, 1.5, &e); break;
-        case 4: filt_lowpass(&f, a, 3, &e); break;
-        case 5: filt_invgauss(&f, a, 2, 0.7, &e); break;
-        case 6: filt_highpass(&f, a, 5, &e); break;
-        case 7: filt_laplace(&f, a, 4, &e); break;
-        default: filt_laplace(&f, a, 8, &e); break;
+        case 1: filt_sobel(&f, a, FILT_SOBEL_X, 1, &e); break;
+        case 2: filt_sobel(&f, a, FILT_SOBEL_Y, 1, &e); break;
+        case 3: filt_gauss(&f, a, 1.5, 1, &e); break;
+        case 4: filt_lowpass(&f, a, 3, 1, &e); break;
+        case 5: filt_invgauss(&f, a, 2, 0.7, 1, &e); break;
+        case 6: filt_highpass(&f, a, 5, 1, &e); break;
+        case 7: filt_laplace(&f, a, 4, 1, &e); break;
+        default: filt_laplace(&f, a, 8, 1, &e); break;
         }
         o = run1(cases[c].src, a, NULL, &e);
         T_CHECK(o != NULL && f != NULL);

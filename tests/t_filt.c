@@ -49,7 +49,7 @@ gauss_impulse(void)
     T_NEAR(sum, 1.0, 1e-15);
     T_NEAR(w[0], 1.0 / (1 + 2 * (exp(-1 / 4.5) + exp(-4 / 4.5) + exp(-9 / 4.5) + exp(-16 / 4.5)
                              + exp(-25 / 4.5) + exp(-36 / 4.5))), 1e-15);
-    T_EQ(filt_gauss(&o, im, 1.5, &e), ERR_OK);
+    T_EQ(filt_gauss(&o, im, 1.5, 1, &e), ERR_OK);
     if (!o) {
         img_free(im);
         return;
@@ -71,13 +71,13 @@ gauss_impulse(void)
     T_EQ(filt_gauss_kernel(w, 64, 1.5, 3.0), 5);
     T_EQ(filt_gauss_kernel(w, 64, 2.2, 4.0), 9);
     T_EQ(filt_gauss_kernel(w, 5, 2.2, 4.0), -1);
-    T_EQ(filt_gauss_trunc(&o, im, 1.5, 2.0, &e), ERR_OK);
+    T_EQ(filt_gauss_trunc(&o, im, 1.5, 2.0, 1, &e), ERR_OK);
     if (o) {
         T_EQ(img_get(o, 15 + 4, 14, 0), 0.0);
         T_CHECK(img_get(o, 15 + 3, 14, 0) > 0);
         img_free(o);
     }
-    T_EQ(filt_gauss_trunc(&o, im, 1.5, 0, &e), ERR_RANGE);
+    T_EQ(filt_gauss_trunc(&o, im, 1.5, 0, 1, &e), ERR_RANGE);
     img_free(im);
 }
 
@@ -94,7 +94,7 @@ sobel_ramp(void)
             *img_px(im, x, y) = (float)(3 * x + 5 * y);
         }
     }
-    T_EQ(filt_sobel(&o, im, FILT_SOBEL_X, &e), ERR_OK);
+    T_EQ(filt_sobel(&o, im, FILT_SOBEL_X, 1, &e), ERR_OK);
     if (o) {
         T_EQ(img_get(o, 7, 5, 0), 24);       /* 8a in the interior */
         T_EQ(img_get(o, 18, 14, 0), 24);
@@ -102,13 +102,13 @@ sobel_ramp(void)
         T_EQ(img_get(o, 19, 0, 0), 12);
         img_free(o);
     }
-    T_EQ(filt_sobel(&o, im, FILT_SOBEL_Y, &e), ERR_OK);
+    T_EQ(filt_sobel(&o, im, FILT_SOBEL_Y, 1, &e), ERR_OK);
     if (o) {
         T_EQ(img_get(o, 7, 5, 0), 40);
         T_EQ(img_get(o, 7, 0, 0), 20);
         img_free(o);
     }
-    T_EQ(filt_sobel(&o, im, FILT_SOBEL_MAG, &e), ERR_OK);
+    T_EQ(filt_sobel(&o, im, FILT_SOBEL_MAG, 1, &e), ERR_OK);
     if (o) {
         int ok = 1;
         for (int y = 1; y < 15; y++) {
@@ -119,7 +119,7 @@ sobel_ramp(void)
         T_CHECK(ok);
         img_free(o);
     }
-    T_EQ(filt_sobel(&o, im, FILT_SOBEL_COUNT, &e), ERR_RANGE);
+    T_EQ(filt_sobel(&o, im, FILT_SOBEL_COUNT, 1, &e), ERR_RANGE);
     img_free(im);
 }
 
@@ -137,7 +137,7 @@ laplace_quadratic(void)
         }
     }
     int ok4 = 1, ok8 = 1;
-    T_EQ(filt_laplace(&o, im, 4, &e), ERR_OK);
+    T_EQ(filt_laplace(&o, im, 4, 1, &e), ERR_OK);
     for (int y = 1; o && y < 16; y++) {
         for (int x = 1; x < 22; x++) {
             ok4 &= img_get(o, x, y, 0) == 6.0f;   /* 2 + 4, exactly */
@@ -145,7 +145,7 @@ laplace_quadratic(void)
     }
     T_CHECK(ok4);
     img_free(o);
-    T_EQ(filt_laplace(&o, im, 8, &e), ERR_OK);
+    T_EQ(filt_laplace(&o, im, 8, 1, &e), ERR_OK);
     for (int y = 1; o && y < 16; y++) {
         for (int x = 1; x < 22; x++) {
             ok8 &= img_get(o, x, y, 0) == 18.0f;  /* 3 x the Laplacian */
@@ -153,7 +153,7 @@ laplace_quadratic(void)
     }
     T_CHECK(ok8);
     img_free(o);
-    T_EQ(filt_laplace(&o, im, 6, &e), ERR_RANGE);
+    T_EQ(filt_laplace(&o, im, 6, 1, &e), ERR_RANGE);
     T_CHECK(o == NULL);
     img_free(im);
 }
@@ -187,12 +187,12 @@ smoothing_mean(void)
         }
     }
     double s0 = tf_sum(im);
-    T_EQ(filt_gauss(&o, im, 1.5, &e), ERR_OK);
+    T_EQ(filt_gauss(&o, im, 1.5, 1, &e), ERR_OK);
     if (o) {
         T_NEAR(tf_sum(o), s0, 1e-6 * 64 * 48 * 1000);
         img_free(o);
     }
-    T_EQ(filt_lowpass(&o, im, 7, &e), ERR_OK);
+    T_EQ(filt_lowpass(&o, im, 7, 1, &e), ERR_OK);
     if (o) {
         T_NEAR(tf_sum(o), s0, 1e-6 * 64 * 48 * 1000);
         img_free(o);
@@ -200,7 +200,7 @@ smoothing_mean(void)
     for (int i = 0; i < 64 * 48; i++) {
         im->data[i] = 1234.5f;
     }
-    T_EQ(filt_gauss(&o, im, 3.0, &e), ERR_OK);
+    T_EQ(filt_gauss(&o, im, 3.0, 1, &e), ERR_OK);
     if (o) {
         double lo, hi;
         img_range(o, &lo, &hi);
@@ -208,7 +208,7 @@ smoothing_mean(void)
         T_NEAR(hi, 1234.5, 1234.5 * 4e-7);
         img_free(o);
     }
-    T_EQ(filt_highpass(&o, im, 5, &e), ERR_OK);
+    T_EQ(filt_highpass(&o, im, 5, 1, &e), ERR_OK);
     if (o) {
         double lo, hi;
         img_range(o, &lo, &hi);
@@ -216,7 +216,7 @@ smoothing_mean(void)
         T_NEAR(hi, 0, 1e-3);
         img_free(o);
     }
-    T_EQ(filt_invgauss(&o, im, 2.0, 1.5, &e), ERR_OK);
+    T_EQ(filt_invgauss(&o, im, 2.0, 1.5, 1, &e), ERR_OK);
     if (o) {
         T_NEAR(img_get(o, 30, 20, 0), 1234.5, 1e-3);
         img_free(o);
@@ -234,10 +234,10 @@ sharpen_defs(void)
     if (!im) {
         return;
     }
-    T_EQ(filt_gauss(&g, im, 1.2, &e), ERR_OK);
-    T_EQ(filt_invgauss(&o, im, 1.2, 0.7, &e), ERR_OK);
-    T_EQ(filt_lowpass(&l, im, 5, &e), ERR_OK);
-    T_EQ(filt_highpass(&hp, im, 5, &e), ERR_OK);
+    T_EQ(filt_gauss(&g, im, 1.2, 1, &e), ERR_OK);
+    T_EQ(filt_invgauss(&o, im, 1.2, 0.7, 1, &e), ERR_OK);
+    T_EQ(filt_lowpass(&l, im, 5, 1, &e), ERR_OK);
+    T_EQ(filt_highpass(&hp, im, 5, 1, &e), ERR_OK);
     if (g && o && l && hp) {
         double d1 = 0, d2 = 0;
         for (int i = 0; i < 37 * 21; i++) {
@@ -265,10 +265,10 @@ sharpen_defs(void)
         T_NEAR(img_get(l, 0, 0, 0), c / 25, 1e-3);
     }
     img_free(o);
-    T_EQ(filt_invgauss(&o, im, 1.2, INFINITY, &e), ERR_RANGE);
-    T_EQ(filt_lowpass(&o, im, 4, &e), ERR_RANGE);
+    T_EQ(filt_invgauss(&o, im, 1.2, INFINITY, 1, &e), ERR_RANGE);
+    T_EQ(filt_lowpass(&o, im, 4, 1, &e), ERR_RANGE);
     T_CONTAINS(e.msg, "odd");
-    T_EQ(filt_lowpass(&o, im, 0, &e), ERR_RANGE);
+    T_EQ(filt_lowpass(&o, im, 0, 1, &e), ERR_RANGE);
     img_free(g);
     img_free(l);
     img_free(hp);
@@ -325,10 +325,10 @@ scipy_opencv_agree(void)
     } cases[] = { { 1, 0 }, { 2, 1 }, { 3, 2 }, { 4, 3 }, { 5, 4 }, { 6, 0 }, { 7, 3 }, { 8, 4 } };
     for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
         Img *want = tf_slice(v, f, cases[k].slice), *got = NULL;
-        int rc = cases[k].op == 0 ? filt_gauss(&got, in, 1.5, &e)
-               : cases[k].op == 4 ? filt_laplace(&got, in, 4, &e)
+        int rc = cases[k].op == 0 ? filt_gauss(&got, in, 1.5, 1, &e)
+               : cases[k].op == 4 ? filt_laplace(&got, in, 4, 1, &e)
                : filt_sobel(&got, in, cases[k].op == 1 ? FILT_SOBEL_X
-                            : cases[k].op == 2 ? FILT_SOBEL_Y : FILT_SOBEL_MAG, &e);
+                            : cases[k].op == 2 ? FILT_SOBEL_Y : FILT_SOBEL_MAG, 1, &e);
         T_EQ(rc, ERR_OK);
         if (got && want) {
             T_NEAR(tf_maxdiff(got, want), 0, tol);
@@ -347,15 +347,23 @@ tf_same(const Img *a, const Img *b)
         && memcmp(a->data, b->data, (size_t)a->w * (size_t)a->h * sizeof(float)) == 0;
 }
 
-typedef int (*TfOp)(Img **o, const Img *in, Err *e);
-static int tf_g(Img **o, const Img *in, Err *e) { return filt_gauss(o, in, 1.7, e); }
-static int tf_b(Img **o, const Img *in, Err *e) { return filt_lowpass(o, in, 5, e); }
-static int tf_sm(Img **o, const Img *in, Err *e) { return filt_sobel(o, in, FILT_SOBEL_MAG, e); }
-static int tf_sx(Img **o, const Img *in, Err *e) { return filt_sobel(o, in, FILT_SOBEL_X, e); }
-static int tf_l4(Img **o, const Img *in, Err *e) { return filt_laplace(o, in, 4, e); }
-static int tf_l8(Img **o, const Img *in, Err *e) { return filt_laplace(o, in, 8, e); }
+typedef int (*TfOp)(Img **o, const Img *in, int th, Err *e);
+static int tf_g(Img **o, const Img *in, int th, Err *e) { return filt_gauss(o, in, 1.7, th, e); }
+static int tf_b(Img **o, const Img *in, int th, Err *e) { return filt_lowpass(o, in, 5, th, e); }
+static int
+tf_sm(Img **o, const Img *in, int th, Err *e)
+{
+    return filt_sobel(o, in, FILT_SOBEL_MAG, th, e);
+}
+static int
+tf_sx(Img **o, const Img *in, int th, Err *e)
+{
+    return filt_sobel(o, in, FILT_SOBEL_X, th, e);
+}
+static int tf_l4(Img **o, const Img *in, int th, Err *e) { return filt_laplace(o, in, 4, th, e); }
+static int tf_l8(Img **o, const Img *in, int th, Err *e) { return filt_laplace(o, in, 8, th, e); }
 
-/* AVX2 and plain C, one and three threads: the same bits. */
+/* AVX2 and plain C, one, three and all threads: the same bits. */
 static void
 paths_identical(void)
 {
@@ -365,21 +373,22 @@ paths_identical(void)
     for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; s++) {
         Img *im = tf_noise(sizes[s][0], sizes[s][1], 11 + (unsigned)s);
         for (size_t k = 0; im && k < sizeof ops / sizeof ops[0]; k++) {
-            Img *a = NULL, *b = NULL, *c = NULL;
+            Img *a = NULL, *b = NULL, *c = NULL, *d = NULL;
             int old = filt_simd_set(1);
-            T_EQ(ops[k](&a, im, &e), ERR_OK);
+            T_EQ(ops[k](&a, im, 1, &e), ERR_OK);
             filt_simd_set(0);
             T_EQ(filt_simd_active(), 0);
-            T_EQ(ops[k](&b, im, &e), ERR_OK);
+            T_EQ(ops[k](&b, im, 1, &e), ERR_OK);
             filt_simd_set(old);
-            filt_threads_set(3);
-            T_EQ(ops[k](&c, im, &e), ERR_OK);
-            filt_threads_set(1);
+            T_EQ(ops[k](&c, im, 3, &e), ERR_OK);
+            T_EQ(ops[k](&d, im, 0, &e), ERR_OK);
             T_CHECK(tf_same(a, b));
             T_CHECK(tf_same(a, c));
+            T_CHECK(tf_same(a, d));
             img_free(a);
             img_free(b);
             img_free(c);
+            img_free(d);
         }
         img_free(im);
     }
@@ -403,7 +412,7 @@ keeps_geometry(void)
     strcpy(im->edge[IMG_EDGE_BOTTOM], "P");
     TfOp ops[] = { tf_g, tf_b, tf_sm, tf_l4 };
     for (size_t k = 0; k < sizeof ops / sizeof ops[0]; k++) {
-        T_EQ(ops[k](&o, im, &e), ERR_OK);
+        T_EQ(ops[k](&o, im, 1, &e), ERR_OK);
         if (o) {
             T_NEAR(o->spacing[0], 0.7, 0);
             T_NEAR(o->spacing[1], 1.3, 0);
@@ -428,16 +437,16 @@ degenerate(void)
     Img *one = tf_img(1, 1);
     if (one) {
         one->data[0] = 42.0f;
-        T_EQ(filt_gauss(&o, one, 2.0, &e), ERR_OK);
+        T_EQ(filt_gauss(&o, one, 2.0, 1, &e), ERR_OK);
         T_NEAR(o ? o->data[0] : 0, 42.0, 1e-4);
         img_free(o);
-        T_EQ(filt_sobel(&o, one, FILT_SOBEL_MAG, &e), ERR_OK);
+        T_EQ(filt_sobel(&o, one, FILT_SOBEL_MAG, 1, &e), ERR_OK);
         T_EQ(o ? o->data[0] : -1, 0);
         img_free(o);
-        T_EQ(filt_laplace(&o, one, 8, &e), ERR_OK);
+        T_EQ(filt_laplace(&o, one, 8, 1, &e), ERR_OK);
         T_EQ(o ? o->data[0] : -1, 0);
         img_free(o);
-        T_EQ(filt_lowpass(&o, one, 9, &e), ERR_OK);
+        T_EQ(filt_lowpass(&o, one, 9, 1, &e), ERR_OK);
         T_NEAR(o ? o->data[0] : 0, 42.0, 1e-4);
         img_free(o);
         img_free(one);
@@ -448,16 +457,16 @@ degenerate(void)
         for (int i = 0; i < 9; i++) {
             row->data[i] = col->data[i] = (float)(2 * i);
         }
-        T_EQ(filt_sobel(&o, row, FILT_SOBEL_X, &e), ERR_OK);
+        T_EQ(filt_sobel(&o, row, FILT_SOBEL_X, 1, &e), ERR_OK);
         T_EQ(o ? img_get(o, 4, 0, 0) : 0, 16);   /* (1+2+1) x (2 * 2) */
         img_free(o);
-        T_EQ(filt_sobel(&o, col, FILT_SOBEL_Y, &e), ERR_OK);
+        T_EQ(filt_sobel(&o, col, FILT_SOBEL_Y, 1, &e), ERR_OK);
         T_EQ(o ? img_get(o, 0, 4, 0) : 0, 16);
         img_free(o);
-        T_EQ(filt_sobel(&o, col, FILT_SOBEL_X, &e), ERR_OK);
+        T_EQ(filt_sobel(&o, col, FILT_SOBEL_X, 1, &e), ERR_OK);
         T_EQ(o ? img_get(o, 0, 4, 0) : 1, 0);
         img_free(o);
-        T_EQ(filt_laplace(&o, row, 4, &e), ERR_OK);
+        T_EQ(filt_laplace(&o, row, 4, 1, &e), ERR_OK);
         T_EQ(o ? img_get(o, 4, 0, 0) : 1, 0);
         T_EQ(o ? img_get(o, 0, 0, 0) : 0, 2);    /* replicate at the end: 2 - 0 */
         img_free(o);
@@ -467,20 +476,20 @@ degenerate(void)
     /* sigma 0 is a copy; a huge sigma tends to the mean of the corners */
     Img *im = tf_noise(7, 5, 9);
     if (im) {
-        T_EQ(filt_gauss(&o, im, 0, &e), ERR_OK);
+        T_EQ(filt_gauss(&o, im, 0, 1, &e), ERR_OK);
         T_CHECK(o && memcmp(o->data, im->data, sizeof(float) * 35) == 0);
         img_free(o);
-        T_EQ(filt_gauss(&o, im, 1e4, &e), ERR_OK);
+        T_EQ(filt_gauss(&o, im, 1e4, 1, &e), ERR_OK);
         double c = (img_get(im, 0, 0, 0) + img_get(im, 6, 0, 0) + img_get(im, 0, 4, 0)
                     + img_get(im, 6, 4, 0)) / 4;
         T_NEAR(o ? img_get(o, 3, 2, 0) : 0, c, 0.5);
         T_NEAR(o ? img_get(o, 0, 0, 0) : 0, c, 0.5);
         img_free(o);
-        T_EQ(filt_gauss(&o, im, FILT_SIGMA_MAX * 2, &e), ERR_RANGE);
+        T_EQ(filt_gauss(&o, im, FILT_SIGMA_MAX * 2, 1, &e), ERR_RANGE);
         T_CONTAINS(e.msg, "sigma");
-        T_EQ(filt_gauss(&o, im, -1, &e), ERR_RANGE);
-        T_EQ(filt_gauss(&o, im, NAN, &e), ERR_RANGE);
-        T_EQ(filt_lowpass(&o, im, 4001, &e), ERR_OK); /* bigger than the image: fine */
+        T_EQ(filt_gauss(&o, im, -1, 1, &e), ERR_RANGE);
+        T_EQ(filt_gauss(&o, im, NAN, 1, &e), ERR_RANGE);
+        T_EQ(filt_lowpass(&o, im, 4001, 1, &e), ERR_OK); /* bigger than the image: fine */
         T_NEAR(o ? img_get(o, 3, 2, 0) : 0, c, 2.0);
         img_free(o);
         img_free(im);
@@ -488,10 +497,10 @@ degenerate(void)
     /* RGB */
     Img *rgb = img_new(4, 4, 3, &e);
     if (rgb) {
-        T_EQ(filt_gauss(&o, rgb, 1, &e), ERR_UNSUPPORTED);
+        T_EQ(filt_gauss(&o, rgb, 1, 1, &e), ERR_UNSUPPORTED);
         T_CONTAINS(e.msg, "3 channels");
-        T_EQ(filt_sobel(&o, rgb, FILT_SOBEL_MAG, &e), ERR_UNSUPPORTED);
-        T_EQ(filt_laplace(&o, rgb, 4, &e), ERR_UNSUPPORTED);
+        T_EQ(filt_sobel(&o, rgb, FILT_SOBEL_MAG, 1, &e), ERR_UNSUPPORTED);
+        T_EQ(filt_laplace(&o, rgb, 4, 1, &e), ERR_UNSUPPORTED);
         T_CHECK(o == NULL);
         img_free(rgb);
     }
@@ -514,7 +523,7 @@ nan_inf(void)
     } cases[] = { { tf_g, 7 }, { tf_b, 2 }, { tf_sm, 1 }, { tf_l4, 1 }, { tf_l8, 1 } };
     for (int pass = 0; pass < 2; pass++) {
         for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
-            T_EQ(cases[k].op(&o, im, &e), ERR_OK);
+            T_EQ(cases[k].op(&o, im, 1, &e), ERR_OK);
             if (!o) {
                 continue;
             }

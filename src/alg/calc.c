@@ -10,6 +10,11 @@
 #include "../core/alloc.h"
 #include "filt.h"
 
+/* Transitional (filt.h): the filters of an expression take their thread
+ * count from filt_threads_set, which src/ops/op_calc.c sets, until
+ * calc_eval and calc_run take a threads argument to pass down here. */
+#define CALC_FILT_THREADS filt_threads_compat()
+
 /* ---- functions ---- */
 
 typedef enum {
@@ -1090,21 +1095,22 @@ calc_call(CalcEnv *env, const CalcNode *n, CalcVal *out)
     case CALC_F_SOBELY: {
         FiltSobel w = f->fn == CALC_F_SOBEL ? FILT_SOBEL_MAG
                     : f->fn == CALC_F_SOBELX ? FILT_SOBEL_X : FILT_SOBEL_Y;
-        rc = filt_sobel(&res, a[0].im, w, env->e);
+        rc = filt_sobel(&res, a[0].im, w, CALC_FILT_THREADS, env->e);
         break;
     }
     case CALC_F_GAUSS:
-        rc = filt_gauss(&res, a[0].im, a[1].num, env->e);
+        rc = filt_gauss(&res, a[0].im, a[1].num, CALC_FILT_THREADS, env->e);
         break;
     case CALC_F_INVGAUSS:
-        rc = filt_invgauss(&res, a[0].im, a[1].num, a[2].num, env->e);
+        rc = filt_invgauss(&res, a[0].im, a[1].num, a[2].num, CALC_FILT_THREADS, env->e);
         break;
     case CALC_F_LOWPASS:
     case CALC_F_HIGHPASS:
         rc = calc_whole(env, an[1], f, 1, a[1].num, &iv);
         if (!rc) {
-            rc = f->fn == CALC_F_LOWPASS ? filt_lowpass(&res, a[0].im, iv, env->e)
-                                         : filt_highpass(&res, a[0].im, iv, env->e);
+            rc = f->fn == CALC_F_LOWPASS
+                 ? filt_lowpass(&res, a[0].im, iv, CALC_FILT_THREADS, env->e)
+                 : filt_highpass(&res, a[0].im, iv, CALC_FILT_THREADS, env->e);
         }
         break;
     case CALC_F_LAPLACE:
@@ -1116,7 +1122,7 @@ calc_call(CalcEnv *env, const CalcNode *n, CalcVal *out)
             }
         }
         if (!rc) {
-            rc = filt_laplace(&res, a[0].im, iv, env->e);
+            rc = filt_laplace(&res, a[0].im, iv, CALC_FILT_THREADS, env->e);
         }
         break;
     case CALC_F_ABS:

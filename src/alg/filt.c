@@ -1,12 +1,15 @@
+/* The definitions below are the new forms; the transitional macros of the
+ * old ones are for callers. */
+#define FILT_NO_COMPAT
 #include "filt.h"
 
 #include <math.h>
-#include <pthread.h>
 #include <stdatomic.h>
 #include <stdint.h>
 #include <string.h>
 
 #include "../core/alloc.h"
+#include "../core/par.h"
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define FILT_X86 1
@@ -14,16 +17,25 @@
 #define FILT_AVX2 __attribute__((target("avx2")))
 #endif
 
-enum { FILT_THREADS_MAX = 16 };
-
-static atomic_int filt_nthreads = 1;
 static atomic_int filt_simd_on = 1;
+
+/* Transitional (see filt.h): the count of the old calls without threads. */
+static atomic_int filt_compat_threads = 1;
+
+int filt_threads_set(int n);
+int filt_threads_compat(void);
 
 int
 filt_threads_set(int n)
 {
     n = n < 1 ? 1 : (n > FILT_THREADS_MAX ? FILT_THREADS_MAX : n);
-    return atomic_exchange(&filt_nthreads, n);
+    return atomic_exchange(&filt_compat_threads, n);
+}
+
+int
+filt_threads_compat(void)
+{
+    return atomic_load(&filt_compat_threads);
 }
 
 int
@@ -94,121 +106,44 @@ filt_new_like(const Img *in, Err *e)
 
 typedef int (*FiltRows)(void *ctx, int y0, int y1, Err *e);
 
-typedef struct FiltJob {
+typedef struct FiltBands {
     FiltRows fn;
     void *ctx;
-    int y0, y1, rc;
-    Err err;
-} FiltJob;
+    int rc[FILT_THREADS_MAX];
+    Err err[FILT_THREADS_MAX];
+} FiltBands;
 
 static void
-filt_job_do(FiltJob *j)
+filt_band(void *p, int y0, int y1, int t)
 {
-    err_clear(&j->err);
-    j->rc = j->fn(j->ctx, j->y0, j->y1, &j->err);
+    FiltBands *b = p;
+    err_clear(&b->err[t]);
+    b->rc[t] = b->fn(b->ctx, y0, y1, &b->err[t]);
 }
 
-/* A pool of workers started on first use and kept: starting a thread costs
- * about 50 us here, as much as a whole Laplacian of a 512x512 image.  Workers
- * spin a little before sleeping, so chained calls find them awake.  One
- * caller at a time; a second concurrent caller runs on its own thread. */
-static struct {
-    pthread_mutex_t mu, busy;
-    pthread_cond_t go, done;
-    int nworkers;
-    atomic_ulong gen;
-    FiltJob *jobs;
-    int njobs;
-    int pending;
-} filt_pool = { PTHREAD_MUTEX_INITIALIZER, PTHREAD_MUTEX_INITIALIZER, PTHREAD_COND_INITIALIZER,
-                PTHREAD_COND_INITIALIZER, 0, 0, NULL, 0, 0 };
-
-enum { FILT_SPIN = 50000 };
-
-static void *
-filt_worker(void *arg)
-{
-    int idx = (int)(intptr_t)arg;
-    unsigned long seen = 0;
-    for (;;) {
-        for (int k = 0; k < FILT_SPIN && atomic_load(&filt_pool.gen) == seen; k++) {
-#ifdef FILT_X86
-            _mm_pause();
-#endif
-        }
-        pthread_mutex_lock(&filt_pool.mu);
-        while (atomic_load(&filt_pool.gen) == seen) {
-            pthread_cond_wait(&filt_pool.go, &filt_pool.mu);
-        }
-        seen = atomic_load(&filt_pool.gen);
-        FiltJob *j = idx < filt_pool.njobs ? &filt_pool.jobs[idx] : NULL;
-        pthread_mutex_unlock(&filt_pool.mu);
-        if (j) {
-            filt_job_do(j);
-            pthread_mutex_lock(&filt_pool.mu);
-            if (--filt_pool.pending == 0) {
-                pthread_cond_signal(&filt_pool.done);
-            }
-            pthread_mutex_unlock(&filt_pool.mu);
-        }
-    }
-    return NULL;
-}
-
-/* Runs fn over rows [0, h) split into bands, one per thread; the first
- * failing band's error is reported.  Small images stay on one thread. */
+/* Runs fn over rows [0, h) split into bands, one per thread (par_for); the
+ * first failing band's error is reported.  Small images stay on one thread. */
 static int
-filt_run(FiltRows fn, void *ctx, int w, int h, Err *e)
+filt_run(FiltRows fn, void *ctx, int w, int h, int threads, Err *e)
 {
-    int n = atomic_load(&filt_nthreads);
+    int n = par_threads(threads, FILT_THREADS_MAX);
     long px = (long)w * h;
     if (n > h / 8) {
         n = h / 8;
     }
-    if (px < 32768 || n <= 1 || pthread_mutex_trylock(&filt_pool.busy) != 0) {
+    if (px < FILT_PAR_PIXELS || n <= 1) {
         return fn(ctx, 0, h, e);
     }
-    while (filt_pool.nworkers < n - 1) {
-        pthread_t t;
-        if (pthread_create(&t, NULL, filt_worker, (void *)(intptr_t)(filt_pool.nworkers + 1))) {
-            break;
-        }
-        pthread_detach(t);
-        filt_pool.nworkers++;
-    }
-    if (n > filt_pool.nworkers + 1) {
-        n = filt_pool.nworkers + 1;
-    }
-    FiltJob job[FILT_THREADS_MAX];
+    FiltBands b;
+    b.fn = fn;
+    b.ctx = ctx;
+    par_for(n, h, filt_band, &b);
     for (int t = 0; t < n; t++) {
-        job[t].fn = fn;
-        job[t].ctx = ctx;
-        job[t].y0 = (int)((long)h * t / n);
-        job[t].y1 = (int)((long)h * (t + 1) / n);
-        job[t].rc = ERR_OK;
-    }
-    pthread_mutex_lock(&filt_pool.mu);
-    filt_pool.jobs = job;
-    filt_pool.njobs = n;
-    filt_pool.pending = n - 1;
-    atomic_fetch_add(&filt_pool.gen, 1);
-    pthread_cond_broadcast(&filt_pool.go);
-    pthread_mutex_unlock(&filt_pool.mu);
-    filt_job_do(&job[0]);
-    pthread_mutex_lock(&filt_pool.mu);
-    while (filt_pool.pending > 0) {
-        pthread_cond_wait(&filt_pool.done, &filt_pool.mu);
-    }
-    filt_pool.jobs = NULL;
-    filt_pool.njobs = 0;
-    pthread_mutex_unlock(&filt_pool.mu);
-    pthread_mutex_unlock(&filt_pool.busy);
-    for (int t = 0; t < n; t++) {
-        if (job[t].rc) {
+        if (b.rc[t]) {
             if (e) {
-                *e = job[t].err;
+                *e = b.err[t];
             }
-            return job[t].rc;
+            return b.rc[t];
         }
     }
     return ERR_OK;
@@ -416,7 +351,8 @@ filt_sym_rows(void *ctx, int y0, int y1, Err *e)
  * radius r; only wd[0..rmax] are given, rmax = min(r, max(w, h)), and
  * beyond is the one-sided mass beyond rmax). */
 static int
-filt_sym(Img **out, const Img *in, const double *wd, int r, int rmax, double beyond, Err *e)
+filt_sym(Img **out, const Img *in, const double *wd, int r, int rmax, double beyond,
+         int threads, Err *e)
 {
     *out = NULL;
     Img *o = filt_new_like(in, e);
@@ -440,7 +376,7 @@ filt_sym(Img **out, const Img *in, const double *wd, int r, int rmax, double bey
     }
     s.tail_h = (float)th;
     s.tail_v = (float)tv;
-    int rc = filt_run(filt_sym_rows, &s, in->w, in->h, e);
+    int rc = filt_run(filt_sym_rows, &s, in->w, in->h, threads, e);
     alloc_free(wf);
     if (rc) {
         img_free(o);
@@ -473,7 +409,7 @@ filt_gauss_kernel(double *w, int cap, double sigma, double trunc)
 }
 
 int
-filt_gauss_trunc(Img **out, const Img *in, double sigma, double trunc, Err *e)
+filt_gauss_trunc(Img **out, const Img *in, double sigma, double trunc, int threads, Err *e)
 {
     *out = NULL;
     if (filt_check(in, "gaussian", e)) {
@@ -513,19 +449,19 @@ filt_gauss_trunc(Img **out, const Img *in, double sigma, double trunc, Err *e)
     for (int k = 0; k <= rmax; k++) {
         wd[k] /= sum;
     }
-    int rc = filt_sym(out, in, wd, r, rmax, beyond / sum, e);
+    int rc = filt_sym(out, in, wd, r, rmax, beyond / sum, threads, e);
     alloc_free(wd);
     return rc;
 }
 
 int
-filt_gauss(Img **out, const Img *in, double sigma, Err *e)
+filt_gauss(Img **out, const Img *in, double sigma, int threads, Err *e)
 {
-    return filt_gauss_trunc(out, in, sigma, FILT_GAUSS_TRUNC, e);
+    return filt_gauss_trunc(out, in, sigma, FILT_GAUSS_TRUNC, threads, e);
 }
 
 int
-filt_lowpass(Img **out, const Img *in, int size, Err *e)
+filt_lowpass(Img **out, const Img *in, int size, int threads, Err *e)
 {
     *out = NULL;
     if (filt_check(in, "lowpass", e)) {
@@ -541,7 +477,7 @@ filt_lowpass(Img **out, const Img *in, int size, Err *e)
     for (int k = 0; k <= rmax; k++) {
         wd[k] = 1.0 / size;
     }
-    return filt_sym(out, in, wd, r, rmax, (double)(r - rmax) / size, e);
+    return filt_sym(out, in, wd, r, rmax, (double)(r - rmax) / size, threads, e);
 }
 
 /* out = a + k * (a - b), pixel by pixel (both paths: plain C is vectorised
@@ -557,14 +493,14 @@ filt_sharpen(Img *dst, const Img *a, const Img *b, float k)
 }
 
 int
-filt_invgauss(Img **out, const Img *in, double sigma, double amount, Err *e)
+filt_invgauss(Img **out, const Img *in, double sigma, double amount, int threads, Err *e)
 {
     *out = NULL;
     if (!isfinite(amount)) {
         return err_set(e, ERR_RANGE, "invgauss: amount %g is not a finite number", amount);
     }
     Img *g;
-    int rc = filt_gauss(&g, in, sigma, e);
+    int rc = filt_gauss(&g, in, sigma, threads, e);
     if (rc) {
         return rc;
     }
@@ -574,11 +510,11 @@ filt_invgauss(Img **out, const Img *in, double sigma, double amount, Err *e)
 }
 
 int
-filt_highpass(Img **out, const Img *in, int size, Err *e)
+filt_highpass(Img **out, const Img *in, int size, int threads, Err *e)
 {
     *out = NULL;
     Img *g;
-    int rc = filt_lowpass(&g, in, size, e);
+    int rc = filt_lowpass(&g, in, size, threads, e);
     if (rc) {
         return rc;
     }
@@ -693,7 +629,7 @@ filt_sten_rows(void *ctx, int y0, int y1, Err *e)
 }
 
 static int
-filt_sten(Img **out, const Img *in, int kind, const char *op, Err *e)
+filt_sten(Img **out, const Img *in, int kind, const char *op, int threads, Err *e)
 {
     *out = NULL;
     if (filt_check(in, op, e)) {
@@ -704,7 +640,7 @@ filt_sten(Img **out, const Img *in, int kind, const char *op, Err *e)
         return ERR_NOMEM;
     }
     FiltSten s = { in, o, kind, filt_simd_active() != 0 };
-    int rc = filt_run(filt_sten_rows, &s, in->w, in->h, e);
+    int rc = filt_run(filt_sten_rows, &s, in->w, in->h, threads, e);
     if (rc) {
         img_free(o);
         return rc;
@@ -714,23 +650,23 @@ filt_sten(Img **out, const Img *in, int kind, const char *op, Err *e)
 }
 
 int
-filt_sobel(Img **out, const Img *in, FiltSobel which, Err *e)
+filt_sobel(Img **out, const Img *in, FiltSobel which, int threads, Err *e)
 {
     if ((unsigned)which >= FILT_SOBEL_COUNT) {
         *out = NULL;
         return err_set(e, ERR_RANGE, "sobel: component %d is not magnitude, x or y",
                        (int)which);
     }
-    return filt_sten(out, in, (int)which, "sobel", e);
+    return filt_sten(out, in, (int)which, "sobel", threads, e);
 }
 
 int
-filt_laplace(Img **out, const Img *in, int neighbours, Err *e)
+filt_laplace(Img **out, const Img *in, int neighbours, int threads, Err *e)
 {
     if (neighbours != 4 && neighbours != 8) {
         *out = NULL;
         return err_set(e, ERR_RANGE, "laplacian: %d neighbours; the stencils have 4 or 8",
                        neighbours);
     }
-    return filt_sten(out, in, neighbours, "laplacian", e);
+    return filt_sten(out, in, neighbours, "laplacian", threads, e);
 }

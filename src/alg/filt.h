@@ -18,7 +18,13 @@
  *            8: 1 1 1 / 1 -8 1 / 1 1 1 (3x the Laplacian on quadratics).
  * The inner loops are AVX2 when the CPU has it (chosen at run time), else
  * plain C doing the same float operations in the same order, so both give
- * bit-identical results.  Rows are split over filt_threads_set() threads.
+ * bit-identical results.
+ *
+ * threads (the argument before Err of each filter): rows are split into that
+ * many bands, one a thread (src/core/par.h); 0 = the online processors, at
+ * most FILT_THREADS_MAX; images under FILT_PAR_PIXELS pixels, or with fewer
+ * than 8 rows a band, stay on the caller's thread.  Every count gives
+ * bit-identical results.
  */
 #ifndef ANAMICA_FILT_H
 #define ANAMICA_FILT_H
@@ -35,27 +41,31 @@
 #define FILT_SIGMA_MAX 1.0e5
 /* Largest box size for lowpass / highpass. */
 #define FILT_SIZE_MAX 4095
+/* Most threads a filter uses, and the smallest image it splits. */
+#define FILT_THREADS_MAX 16
+#define FILT_PAR_PIXELS 32768
 
 typedef enum { FILT_SOBEL_MAG, FILT_SOBEL_X, FILT_SOBEL_Y, FILT_SOBEL_COUNT } FiltSobel;
 
-int filt_gauss(Img **out, const Img *in, double sigma, Err *e);  /* sigma in pixels; 0 = copy */
+/* sigma in pixels; 0 = copy */
+int filt_gauss(Img **out, const Img *in, double sigma, int threads, Err *e);
 /* radius = ceil(trunc*sigma); trunc in (0, 64]. */
-int filt_gauss_trunc(Img **out, const Img *in, double sigma, double trunc, Err *e);
-int filt_lowpass(Img **out, const Img *in, int size, Err *e);    /* box mean, size odd >= 1 */
+int filt_gauss_trunc(Img **out, const Img *in, double sigma, double trunc, int threads, Err *e);
+/* box mean, size odd >= 1 */
+int filt_lowpass(Img **out, const Img *in, int size, int threads, Err *e);
 /* in + amount*(in - gauss(in)) */
-int filt_invgauss(Img **out, const Img *in, double sigma, double amount, Err *e);
-int filt_highpass(Img **out, const Img *in, int size, Err *e);   /* in - lowpass(in, size) */
-int filt_sobel(Img **out, const Img *in, FiltSobel which, Err *e);
-int filt_laplace(Img **out, const Img *in, int neighbours, Err *e); /* 4 (default) or 8 */
+int filt_invgauss(Img **out, const Img *in, double sigma, double amount, int threads, Err *e);
+/* in - lowpass(in, size) */
+int filt_highpass(Img **out, const Img *in, int size, int threads, Err *e);
+int filt_sobel(Img **out, const Img *in, FiltSobel which, int threads, Err *e);
+/* neighbours 4 (default) or 8 */
+int filt_laplace(Img **out, const Img *in, int neighbours, int threads, Err *e);
 
 /* The Gaussian weights filt_gauss uses: w[0..radius] (w[k] for offsets +-k),
  * written to w (room for cap values).  Returns the radius, or -1 when sigma or
  * trunc is out of range or cap is too small. */
 int filt_gauss_kernel(double *w, int cap, double sigma, double trunc);
 
-/* Worker threads for every filter (process-wide, 1..16, default 1).
- * Returns the previous value. */
-int filt_threads_set(int n);
 /* 0 forces the plain C loops even on an AVX2 CPU (tests compare the two);
  * returns the previous setting.  filt_simd_active() tells which runs. */
 int filt_simd_set(int on);
@@ -64,5 +74,62 @@ int filt_simd_active(void);
 /* Short names for the command line: "gaussian", "lowpass", ... */
 const char *filt_sobel_name(FiltSobel s);
 FiltSobel filt_sobel_from_name(const char *s);   /* "mag", "x", "y"; COUNT if unknown */
+
+#ifndef FILT_NO_COMPAT
+/* Transitional (issue 13), until src/ops/op_filter.c and src/ui/ui_ops.c
+ * pass threads: a call in the old form, without the threads argument, still
+ * compiles, and takes its count from filt_threads_set (process-wide, 1..16,
+ * default 1; returns the previous value).  The form is told by the number of
+ * arguments.  Delete this block and the two functions then. */
+int filt_threads_set(int n);
+int filt_threads_compat(void);
+#define FILT_NARG_(...) FILT_NARG2_(__VA_ARGS__, 7, 6, 5, 4, 3, 2, 1, 0)
+#define FILT_NARG2_(a1, a2, a3, a4, a5, a6, a7, n, ...) n
+#define FILT_CAT_(a, b) FILT_CAT2_(a, b)
+#define FILT_CAT2_(a, b) a##b
+#define FILT_FORM_(f, ...) FILT_CAT_(f##_a, FILT_NARG_(__VA_ARGS__))(__VA_ARGS__)
+#define filt_gauss(...) FILT_FORM_(filt_gauss, __VA_ARGS__)
+#define filt_gauss_a5 (filt_gauss)
+#define filt_lowpass(...) FILT_FORM_(filt_lowpass, __VA_ARGS__)
+#define filt_lowpass_a5 (filt_lowpass)
+#define filt_invgauss(...) FILT_FORM_(filt_invgauss, __VA_ARGS__)
+#define filt_invgauss_a6 (filt_invgauss)
+#define filt_highpass(...) FILT_FORM_(filt_highpass, __VA_ARGS__)
+#define filt_highpass_a5 (filt_highpass)
+#define filt_sobel(...) FILT_FORM_(filt_sobel, __VA_ARGS__)
+#define filt_sobel_a5 (filt_sobel)
+#define filt_laplace(...) FILT_FORM_(filt_laplace, __VA_ARGS__)
+#define filt_laplace_a5 (filt_laplace)
+static inline int
+filt_gauss_a4(Img **out, const Img *in, double sigma, Err *e)
+{
+    return (filt_gauss)(out, in, sigma, filt_threads_compat(), e);
+}
+static inline int
+filt_lowpass_a4(Img **out, const Img *in, int size, Err *e)
+{
+    return (filt_lowpass)(out, in, size, filt_threads_compat(), e);
+}
+static inline int
+filt_invgauss_a5(Img **out, const Img *in, double sigma, double amount, Err *e)
+{
+    return (filt_invgauss)(out, in, sigma, amount, filt_threads_compat(), e);
+}
+static inline int
+filt_highpass_a4(Img **out, const Img *in, int size, Err *e)
+{
+    return (filt_highpass)(out, in, size, filt_threads_compat(), e);
+}
+static inline int
+filt_sobel_a4(Img **out, const Img *in, FiltSobel which, Err *e)
+{
+    return (filt_sobel)(out, in, which, filt_threads_compat(), e);
+}
+static inline int
+filt_laplace_a4(Img **out, const Img *in, int neighbours, Err *e)
+{
+    return (filt_laplace)(out, in, neighbours, filt_threads_compat(), e);
+}
+#endif
 
 #endif

@@ -19,7 +19,6 @@
 #include "pctl.h"
 
 #include <math.h>
-#include <pthread.h>
 #include <stdatomic.h>
 #include <stdbool.h>
 #include <string.h>
@@ -30,6 +29,7 @@
 
 #include "../core/alloc.h"
 #include "../core/mat.h"
+#include "../core/par.h"
 #include "iso_tables.h"
 
 typedef struct IsoCtx {
@@ -618,10 +618,10 @@ iso_slab(IsoWork *w, int k)
     return true;
 }
 
-static void *
-iso_thread(void *arg)
+static void
+iso_thread(void *arg, int i)
 {
-    IsoWork *w = arg;
+    IsoWork *w = (IsoWork *)arg + i;   /* each worker its own buffers */
     IsoCtx *c = w->c;
     for (;;) {
         int k = atomic_fetch_add(&c->next, 1);
@@ -633,7 +633,6 @@ iso_thread(void *arg)
             break;
         }
     }
-    return NULL;
 }
 
 /* Runs the current pass on nt workers (the caller is one of them). */
@@ -641,17 +640,7 @@ static void
 iso_run(IsoCtx *c, IsoWork *w, int nt)
 {
     atomic_store(&c->next, 0);
-    pthread_t th[256];
-    int started = 0;
-    for (int i = 1; i < nt; i++) {
-        if (pthread_create(&th[started], NULL, iso_thread, &w[i]) == 0) {
-            started++;
-        }
-    }
-    iso_thread(&w[0]);
-    for (int i = 0; i < started; i++) {
-        pthread_join(th[i], NULL);
-    }
+    par_run(nt, iso_thread, w);
 }
 
 static void
@@ -770,10 +759,7 @@ iso_extract(Mesh *out, Vol *v, const IsoOpts *o, Progress *pg, Err *e)
     c.out = out;
     c.pg = pg;
     int nl = nz - 1;
-    long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
-    int nt = o->threads > 0 ? o->threads : (int)(ncpu > 0 ? ncpu : 1);
-    nt = nt > 256 ? 256 : nt;
-    nt = nt > nl ? nl : nt;
+    int nt = par_threads(o->threads, nl);
     c.nslab = nt == 1 ? 1 : (4 * nt < nl ? 4 * nt : nl);
     if (pg) {
         /* the job owns done and cancel; an early cancel is kept */

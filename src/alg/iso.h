@@ -16,7 +16,7 @@
  *     inside to outside, i.e. down the gradient); vertex normals are the
  *     trilinearly interpolated central-difference gradient, mapped through
  *     the index-to-patient matrix (a mirroring matrix flips the winding);
- *   - parallel over z-slabs (pthreads), two passes: count, then write into
+ *   - parallel over z-slabs (par_run), two passes: count, then write into
  *     an exactly sized mesh (peak memory: the output plus small per-thread
  *     buffers); cancellable through Progress (2 units per cell layer).
  * doc/iso.md has the method, the proofs and the measurements.

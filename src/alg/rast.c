@@ -1,13 +1,13 @@
 #include "rast.h"
 
 #include <math.h>
-#include <pthread.h>
 #include <stdatomic.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "../core/alloc.h"
 #include "../core/orient.h"
+#include "../core/par.h"
 
 /* Sub-pixel precision of the edge functions: 8 bits (1/256 pixel). */
 #define RAST_SUB 8
@@ -81,50 +81,24 @@ typedef struct RCtx {
 
 typedef void (*RJob)(RCtx *c, int k);
 
-typedef struct RThreadArg {
+typedef struct RTask {
     RCtx *c;
     RJob fn;
-    int k;
-} RThreadArg;
+} RTask;
 
-static void *
-rast_thread_main(void *p)
+static void
+rast_task(void *p, int k)
 {
-    RThreadArg *a = p;
-    a->fn(a->c, a->k);
-    return NULL;
+    RTask *t = p;
+    t->fn(t->c, k);
 }
 
-/* Runs fn(c, 0 .. n-1) on n threads (the caller's among them); any thread
- * that cannot start runs on the caller afterwards, so the work is done. */
+/* Runs fn(c, 0 .. n-1) at once, each on its own thread (par_run). */
 static void
 rast_parallel(RCtx *c, int n, RJob fn)
 {
-    pthread_t th[RAST_THREADS_MAX];
-    RThreadArg arg[RAST_THREADS_MAX];
-    bool started[RAST_THREADS_MAX];
-    for (int k = 1; k < n; k++) {
-        arg[k] = (RThreadArg){ c, fn, k };
-        started[k] = pthread_create(&th[k], NULL, rast_thread_main, &arg[k]) == 0;
-    }
-    fn(c, 0);
-    for (int k = 1; k < n; k++) {
-        if (started[k]) {
-            pthread_join(th[k], NULL);
-        } else {
-            fn(c, k);
-        }
-    }
-}
-
-static int
-rast_thread_count(int want)
-{
-    if (want <= 0) {
-        long n = sysconf(_SC_NPROCESSORS_ONLN);
-        want = n > 0 ? (int)n : 1;
-    }
-    return want > RAST_THREADS_MAX ? RAST_THREADS_MAX : want;
+    RTask t = { c, fn };
+    par_run(n, rast_task, &t);
 }
 
 /* --- the fill rule ---------------------------------------------------------- */
@@ -984,7 +958,7 @@ rast_render_depth(Img **rgb, Img **depth, const RastScene *sc, Progress *pg, Err
     }
     c->w = sc->view.w;
     c->h = sc->view.h;
-    c->nthreads = rast_thread_count(sc->threads);
+    c->nthreads = par_threads(sc->threads, RAST_THREADS_MAX);
     /* the meshes that have triangles */
     c->mi = alloc_zero((size_t)(sc->n_meshes > 0 ? sc->n_meshes : 1), sizeof *c->mi,
                        "render mesh table", e);

@@ -3,13 +3,13 @@
 #include "section.h"
 
 #include <math.h>
-#include <pthread.h>
 #include <stdatomic.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "../core/alloc.h"
 #include "../core/orient.h"
+#include "../core/par.h"
 #include "../core/pix.h"
 #include "view.h"
 
@@ -317,15 +317,15 @@ sec_row_range(const SecCtx *c, const double a[3], const double d[3], int w, int 
     }
 }
 
-static void *
-sec_worker(void *p)
+static void
+sec_worker(void *p, int worker)
 {
     SecCtx *c = p;
     int w = c->im->w, h = c->im->h;
     for (;;) {
         int y0 = atomic_fetch_add(&c->next_row, 8);
         if (y0 >= h || progress_cancelled(c->pg)) {
-            return NULL;
+            return;
         }
         int y1 = y0 + 8 > h ? h : y0 + 8;
         for (int y = y0; y < y1; y++) {
@@ -492,21 +492,9 @@ section_extract(Img **out, Vol *v, const SectPlane *pl, const SectOpts *o, SectI
     if (pg) {
         atomic_store(&pg->total, (unsigned long)h);
     }
-    long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
-    int nt = o->threads > 0 ? o->threads : (int)(ncpu > 0 ? ncpu : 1);
-    nt = nt > SECTION_THREADS_MAX ? SECTION_THREADS_MAX : nt;
+    int nt = par_threads(o->threads, SECTION_THREADS_MAX);
     nt = nt > (int)(h / 8 + 1) ? (int)(h / 8 + 1) : nt;
-    pthread_t th[SECTION_THREADS_MAX];
-    bool started[SECTION_THREADS_MAX];
-    for (int k = 1; k < nt; k++) {
-        started[k] = pthread_create(&th[k], NULL, sec_worker, &c) == 0;
-    }
-    sec_worker(&c);
-    for (int k = 1; k < nt; k++) {
-        if (started[k]) {
-            pthread_join(th[k], NULL);
-        }
-    }
+    par_run(nt, sec_worker, &c);   /* the workers share rows 8 at a time */
     if (progress_cancelled(pg)) {
         img_free(im);
         return err_set(e, ERR_CANCELLED, "section: cancelled");

@@ -39,7 +39,7 @@
  * only touches an edge: a one-pixel-wide image along the edge; one that
  * touches a corner: a 1x1 image.  More than SECTION_PIXELS_MAX pixels:
  * ERR_RANGE (ask for a coarser spacing).
- * Threads: rows are split over pthreads (0 = all cores).
+ * Threads: rows are shared 8 at a time by par_run's threads (0 = all cores).
  */
 #ifndef ANAMICA_SECTION_H
 #define ANAMICA_SECTION_H

@@ -2,7 +2,6 @@
 #include "vren.h"
 
 #include <math.h>
-#include <pthread.h>
 #include <stddef.h>
 #include <stdatomic.h>
 #include <string.h>
@@ -11,6 +10,7 @@
 #include "../core/alloc.h"
 #include "../core/mat.h"
 #include "../core/orient.h"
+#include "../core/par.h"
 #include "vren_int.h"
 
 /* --- bricks ---------------------------------------------------------------- */
@@ -204,8 +204,8 @@ vren_bricks_merge(VrenBricks *b)
     }
 }
 
-static void *
-vren_bricks_worker(void *p)
+static void
+vren_bricks_worker(void *p, int worker)
 {
     BCtx *c = p;
     for (;;) {
@@ -215,10 +215,7 @@ vren_bricks_worker(void *p)
         }
         vren_bricks_slab(c, bz);
     }
-    return NULL;
 }
-
-static int vren_threads(int want);
 
 int
 vren_bricks_new(VrenBricks **out, Vol *v, Err *e)
@@ -280,23 +277,12 @@ vren_bricks_make(VrenBricks **out, Vol *v, bool grads, Err *e)
     c.vals = vals;
     c.sy = (size_t)c.n[0];
     c.sz = (size_t)c.n[0] * (size_t)c.n[1];
-    int nt = vren_threads(0);
-    nt = nt > b->lv[0].nb[2] ? b->lv[0].nb[2] : nt;
+    int nt = par_threads(0, b->lv[0].nb[2]);
     /* two passes over the z slabs: the records, then the bricks (whose
      * ranges reach into the next slab's records) */
     for (c.phase = 0; c.phase < 2; c.phase++) {
         atomic_init(&c.next, 0);
-        pthread_t th[VREN_THREADS_MAX];
-        bool started[VREN_THREADS_MAX];
-        for (int k = 1; k < nt; k++) {
-            started[k] = pthread_create(&th[k], NULL, vren_bricks_worker, &c) == 0;
-        }
-        vren_bricks_worker(&c);
-        for (int k = 1; k < nt; k++) {
-            if (started[k]) {
-                pthread_join(th[k], NULL);
-            }
-        }
+        par_run(nt, vren_bricks_worker, &c);
     }
     vren_bricks_merge(b);
     *out = b;
@@ -893,8 +879,8 @@ vren_band(VCtx *c, int band)
     }
 }
 
-static void *
-vren_worker(void *p)
+static void
+vren_worker(void *p, int worker)
 {
     VCtx *c = p;
     for (;;) {
@@ -910,17 +896,6 @@ vren_worker(void *p)
             atomic_store(&c->stop, true);
         }
     }
-    return NULL;
-}
-
-static int
-vren_threads(int want)
-{
-    if (want > 0) {
-        return want > VREN_THREADS_MAX ? VREN_THREADS_MAX : want;
-    }
-    long n = sysconf(_SC_NPROCESSORS_ONLN);
-    return n < 1 ? 1 : (n > VREN_THREADS_MAX ? VREN_THREADS_MAX : (int)n);
 }
 
 /* --- setup -------------------------------------------------------------------- */
@@ -1158,19 +1133,9 @@ vren_render(Img **img, Img **depth, Vol *v, const VrenOpts *o, Progress *pg, Err
     if (progress_cancelled(pg)) {
         atomic_store(&c.stop, true);
     }
-    int nt = vren_threads(o->threads);
+    int nt = par_threads(o->threads, VREN_THREADS_MAX);
     nt = nt > c.nbands ? c.nbands : nt;
-    pthread_t th[VREN_THREADS_MAX];
-    bool started[VREN_THREADS_MAX];
-    for (int k = 1; k < nt; k++) {
-        started[k] = pthread_create(&th[k], NULL, vren_worker, &c) == 0;
-    }
-    vren_worker(&c);
-    for (int k = 1; k < nt; k++) {
-        if (started[k]) {
-            pthread_join(th[k], NULL);
-        }
-    }
+    par_run(nt, vren_worker, &c);   /* the workers share the tiles */
     if (atomic_load(&c.stop) || progress_cancelled(pg)) {
         rc = err_set(e, ERR_CANCELLED, "volume rendering cancelled");
         goto fail;

@@ -37,15 +37,15 @@ static const char *const op_name[OP_COUNT] = {
 };
 
 static int
-run_op(Op op, Img **o, const Img *im, Err *e)
+run_op(Op op, Img **o, const Img *im, int threads, Err *e)
 {
     switch (op) {
     case OP_GAUSS:
-        return filt_gauss(o, im, 1.5, e);
+        return filt_gauss(o, im, 1.5, threads, e);
     case OP_SOBEL:
-        return filt_sobel(o, im, FILT_SOBEL_MAG, e);
+        return filt_sobel(o, im, FILT_SOBEL_MAG, threads, e);
     case OP_LAPLACE:
-        return filt_laplace(o, im, 4, e);
+        return filt_laplace(o, im, 4, threads, e);
     case OP_EQUALIZE:
         return histeq_img(o, im, e);
     default:
@@ -62,12 +62,11 @@ bench(const Img *im, const char *name)
             if (th == 2 && (op == OP_EQUALIZE || op == OP_ZOOM)) {
                 continue; /* single-threaded code: the 2-thread line would repeat it */
             }
-            filt_threads_set(th);
             double t[REPS];
             for (int r = 0; r < REPS; r++) {
                 Img *o = NULL;
                 double t0 = now_ms();
-                if (run_op((Op)op, &o, im, &e)) {
+                if (run_op((Op)op, &o, im, th, &e)) {
                     fprintf(stderr, "bench_filt: %s\n", e.msg);
                     exit(1);
                 }
@@ -78,7 +77,6 @@ bench(const Img *im, const char *name)
             printf("%s %s %d %.4f\n", op_name[op], name, th, t[REPS / 2]);
         }
     }
-    filt_threads_set(1);
 }
 
 int

@@ -525,8 +525,8 @@ chart_filt(const char *slice)
     printf("|---|---|---|---|---|---|\n");
     for (int s = 0; s < 3; s++) {
         Img *ri = NULL, *rr = NULL;
-        if (filt_gauss_trunc(&ri, imp, sig[s], 8, &e) ||
-            filt_gauss_trunc(&rr, real, sig[s], 8, &e)) {
+        if (filt_gauss_trunc(&ri, imp, sig[s], 8, 1, &e) ||
+            filt_gauss_trunc(&rr, real, sig[s], 8, 1, &e)) {
             die("filt_gauss_trunc", &e);
         }
         double peak = ri->data[80 * 161 + 80];
@@ -537,13 +537,13 @@ chart_filt(const char *slice)
             Img *oi = NULL, *orl = NULL;
             double ms;
             CHARTS_TIME(ms, img_free(orl); orl = NULL;
-                        if (filt_gauss_trunc(&orl, big, sig[s], tr[k], &e)) {
+                        if (filt_gauss_trunc(&orl, big, sig[s], tr[k], 1, &e)) {
                             die("filt_gauss_trunc", &e);
                         });
             img_free(orl);
             orl = NULL;
-            if (filt_gauss_trunc(&orl, real, sig[s], tr[k], &e) ||
-                filt_gauss_trunc(&oi, imp, sig[s], tr[k], &e)) {
+            if (filt_gauss_trunc(&orl, real, sig[s], tr[k], 1, &e) ||
+                filt_gauss_trunc(&oi, imp, sig[s], tr[k], 1, &e)) {
                 die("filt_gauss_trunc", &e);
             }
             double ei = img_maxdiff(oi, ri) / peak, er = img_maxdiff(orl, rr) / (hi - lo);
