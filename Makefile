@@ -53,7 +53,7 @@ BIN  = $(BUILD)/anamica
 TBIN = $(BUILD)/tests/run
 LIBA = $(BUILD)/libanamica.a
 
-.PHONY: all run check sanitize bench install clean deps deps-test check-deps lint tests
+.PHONY: FORCE all run check sanitize bench install clean deps deps-test check-deps lint tests
 all: $(BIN)
 
 $(BUILD)/%.o: %.c
@@ -73,18 +73,22 @@ $(BUILD)/tests/groups.inc: $(TEST_SRC) Makefile
 	@printf '%s\n' $(foreach g,$(TEST_GROUPS),'T_GROUP($(g))') > $@.tmp && mv $@.tmp $@
 
 # The command table comes from the CLI_COMMAND(name, "summary") lines.
-$(BUILD)/cli/cli_cmds.inc: $(CLI_SRC) Makefile
+# Both lists are made on every run and replaced only when they change, so a
+# deleted source leaves no stale entry behind.
+$(BUILD)/cli/cli_cmds.inc: FORCE
 	@mkdir -p $(dir $@)
 	@sed -n 's/^CLI_COMMAND(\([a-z_0-9]*\), *\(".*"\))$$/CLI_CMD(\1, \2)/p' \
-	    $(filter src/cli/cmd_%.c,$(CLI_SRC)) > $@.tmp && mv $@.tmp $@
+	    $(filter src/cli/cmd_%.c,$(CLI_SRC)) > $@.tmp
+	@cmp -s $@.tmp $@ && rm -f $@.tmp || mv $@.tmp $@
 
 # The operation registry comes from the OP_DECLARE(name) (and OP_ACTION) lines
 # of src/ops/op_*.c.
 OPS_SRC = $(sort $(wildcard src/ops/op_*.c))
-$(BUILD)/ops/ops.inc: $(OPS_SRC) Makefile
+$(BUILD)/ops/ops.inc: FORCE
 	@mkdir -p $(dir $@)
 	@sed -n 's/^OP_\(DECLARE\|ACTION\|ACTION_F\)(\([a-z_0-9]*\)[,)].*$$/OP_ENTRY(\2)/p' \
-	    $(OPS_SRC) > $@.tmp && mv $@.tmp $@
+	    $(OPS_SRC) > $@.tmp
+	@cmp -s $@.tmp $@ && rm -f $@.tmp || mv $@.tmp $@
 
 $(BUILD)/src/ops/op_table.o: $(BUILD)/ops/ops.inc
 $(BUILD)/src/ops/op_table.o: CPPFLAGS += -I$(BUILD)/ops

@@ -8,6 +8,7 @@
 #include "../alg/pctl.h"
 #include "cli.h"
 #include "cli_op.h"
+#include "../ops/op_groups.h"
 
 static double
 now(void)
@@ -42,7 +43,9 @@ fill_input(const OpArgs *a, CliInput *ci)
     ci->raw = op_given(a, "raw") ? op_str(a, "raw") : NULL;
     ci->type = op_str(a, "type");
     ci->endian = op_given(a, "endian") ? op_str(a, "endian") : NULL;
-    ci->spacing = op_str(a, "spacing");
+    /* section's --spacing is its pixel size, not the raw input's voxel size */
+    int k = op_args_find(a, "spacing");
+    ci->spacing = k >= 0 && op_field_shared(a->f[k]) ? op_str(a, "spacing") : NULL;
     ci->skip = op_str(a, "skip");
     ci->slice_mm = op_str(a, "slice-spacing");
 }
@@ -70,8 +73,11 @@ cli_op_load(const OpArgs *a, OpIn *in)
     if (op->in == OPI_IMAGES) {
         /* NAME=FILE arguments: each its own image, read with the same options */
         for (int i = 0; i < a->n_pos && in->n_imgs < 16; i++) {
+            /* NAME=FILE with NAME an identifier: not an expression ("b = a + c") */
             char *eq = strchr(a->pos[i], '=');
-            if (!eq || eq == a->pos[i]) {
+            size_t nl = strspn(a->pos[i], "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_"
+                                          "0123456789");
+            if (!eq || nl == 0 || a->pos[i] + nl != eq) {
                 continue;
             }
             ii.in.paths[0] = eq + 1;
@@ -101,9 +107,25 @@ cli_op_load(const OpArgs *a, OpIn *in)
     ii.axis = op_str(a, "axis");
     ii.index = op_str(a, "index");
     ii.neurological = op_flag(a, "neurological");
+    /* OP_IN2: IN1 [IN2] are two images, not a stack; the second (or IN1's
+     * slice at --index2) goes to imgs[0] */
+    bool two = (op->flags & OP_IN2) && (a->n_pos == 2 || op_given(a, "index2"));
+    if (two) {
+        ii.in.n_paths = 1;
+    }
     Img *im;
     int rc = cli_img_load(&ii, &im);
     in->img = im;
+    if (!rc && two) {
+        ii.in.paths[0] = a->pos[a->n_pos - 1];
+        ii.index = op_given(a, "index2") ? op_str(a, "index2") : ii.index;
+        if ((rc = cli_img_load(&ii, &im))) {
+            cli_op_in_free(in);
+            return rc;
+        }
+        in->names[0] = a->pos[a->n_pos - 1];
+        in->imgs[in->n_imgs++] = im;
+    }
     return rc;
 }
 
@@ -226,6 +248,10 @@ cli_op_main(const Op *op, int argc, char **argv)
         op_help(stdout, op);
         op_args_free(&a);
         return CLI_OK;
+    }
+    if ((op->flags & OP_POS_OUT) && !op_has(&a, "output")) {
+        op_args_free(&a);
+        return cli_usage(name, "give an input and an output file");
     }
     if ((op->flags & OP_OUT_REQ) && !op_has(&a, "output") && !op_flag(&a, "json")) {
         op_args_free(&a);

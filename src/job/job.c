@@ -148,6 +148,18 @@ job_name(const Job *j)
     return j->name;
 }
 
+void
+job_set_kind(Job *j, int kind)
+{
+    j->kind = kind;
+}
+
+int
+job_kind(const Job *j)
+{
+    return j->kind;
+}
+
 uint64_t
 job_id(const Job *j)
 {

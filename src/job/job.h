@@ -77,6 +77,10 @@ void job_unref(Job *j);
 JobState job_run_here(Job *j);
 
 const char *job_name(const Job *j);
+/* A tag the caller sets before submitting, saying what type its result has
+ * (the viewer routes results to windows by it); 0 unless set. */
+void job_set_kind(Job *j, int kind);
+int job_kind(const Job *j);
 /* A number unique among all jobs of this process, from 1 up. */
 uint64_t job_id(const Job *j);
 JobState job_state(const Job *j);

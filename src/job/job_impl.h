@@ -17,6 +17,7 @@ struct Job {
     atomic_int refs;
     uint64_t id;
     char name[JOB_NAME_MAX];
+    int kind;                  /* the caller's tag for its result type (job_set_kind) */
     JobRunFn run;
     void *ctx;                 /* NULL once freed */
     JobFreeFn ctx_free;

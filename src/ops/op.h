@@ -114,6 +114,8 @@ enum {
     OP_OUT = 1u << 6,    /* takes -o/--output OUT */
     OP_OUT_REQ = 1u << 7,/* ... and needs it (or --json) */
     OP_SUBCMD = 1u << 8, /* "measure_area" is spelled `measure area` */
+    OP_POS_OUT = 1u << 10, /* the last of max_pos arguments is -o OUT (convert IN OUT) */
+    OP_IN2 = 1u << 9,    /* OPI_IMAGE: a second image in imgs[0]: IN2, or IN1 at --index2 */
 };
 
 typedef struct OpMeasure {
@@ -223,7 +225,8 @@ int op_field_check(const OpField *f, const char *text, Err *e);
 /* Adds a positional argument. */
 int op_args_pos(OpArgs *a, const char *s, Err *e);
 /* Checks that every OPF_REQUIRED field is given and the positional count. */
-int op_args_complete(const OpArgs *a, Err *e);
+/* (OP_POS_OUT: moves a last positional OUT into --output.) */
+int op_args_complete(OpArgs *a, Err *e);
 
 /* Accessors by field name; a name the op lacks is a programming error that
  * the table test catches (they return 0 / NULL / false). */

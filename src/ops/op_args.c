@@ -386,9 +386,18 @@ op_args_pos(OpArgs *a, const char *s, Err *e)
 }
 
 int
-op_args_complete(const OpArgs *a, Err *e)
+op_args_complete(OpArgs *a, Err *e)
 {
     const Op *op = a->op;
+    /* `convert IN OUT`: the last argument is the output, written -o OUT */
+    if ((op->flags & OP_POS_OUT) && a->n_pos == op->max_pos && a->n_pos > op->min_pos
+        && !op_given(a, "output")) {
+        int rc = op_args_set(a, "output", a->pos[a->n_pos - 1], e);
+        if (rc) {
+            return rc;
+        }
+        free(a->pos[--a->n_pos]);
+    }
     for (int i = 0; i < a->n; i++) {
         if ((a->f[i]->flags & OPF_REQUIRED) && !a->val[i].has) {
             return err_set(e, ERR_USAGE, "no --%s given (%s)", a->f[i]->name, a->f[i]->help);

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "op.h"
+#include "op_groups.h"
 
 static void
 put(char *buf, size_t len, size_t *n, const char *s)
@@ -64,10 +65,14 @@ op_format(const OpArgs *a, Err *e)
         }
         op_quote(buf, len, &n, a->pos[i]);
     }
-    for (int i = 0; i < a->n; i++) {
+    /* the input's options next to it, then the op's own, then the output's */
+    for (int k = 0; k < 3 * a->n; k++) {
+        int pass = k / a->n, i = k % a->n;
         const OpField *f = a->f[i];
         const OpVal *v = &a->val[i];
-        if (!v->set || (f->flags & OPF_NOFMT)) {
+        const char *g = op_field_group(f);
+        int want = !g ? 1 : strcmp(g, "output") == 0 ? 2 : 0;
+        if (want != pass || !v->set || (f->flags & OPF_NOFMT)) {
             continue;
         }
         if (f->kind == OPF_FLAG) {

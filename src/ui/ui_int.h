@@ -3,6 +3,7 @@
 #define ANAMICA_UI_INT_H
 
 #include "../job/sched.h"
+#include "../ops/op.h"
 #include "../script/key.h"
 #include "../script/menu.h"
 #include "../script/optable.h"
@@ -21,6 +22,21 @@ void ui_args_add(UiArgs *a, const char *name, const char *value);
 const char *ui_arg(const UiArgs *a, const char *name, const char *def);
 
 KeyCode ui_key_from_curses(int ch);
+
+/* What a job's result is (job_set_kind): results reach windows by it. */
+enum { UI_JOB_IMG = 1, UI_JOB_OP, UI_JOB_ISO, UI_JOB_VREN };
+
+/* ui_run.c: an operation of src/ops run as a job from args (presets and form
+ * values); false when op is not one the viewer runs this way. */
+bool ui_op_generic(Ui *ui, const Op *op, const UiArgs *args);
+/* Runs parsed arguments (taken over) on the focused window's image or volume
+ * where they name no input, journals the line, opens the result. */
+void ui_op_submit(Ui *ui, OpArgs *args);
+/* A finished UI_JOB_OP job: its result to a window or the status line. */
+void ui_op_collect(Ui *ui, Job *j);
+/* Worker threads for a job: the cores of this machine. */
+int ui_threads(void);
+void ui_say(Ui *ui, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
 /* ui_ops.c: runs operation op (index into optable_ops) with args. */
 void ui_op_run(Ui *ui, int op, UiArgs *args);

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "../alg/calc.h"
 #include "../alg/cmproi.h"
@@ -89,9 +90,14 @@ ui_journal(Ui *ui, const char *fmt, ...)
     fflush(fp); /* the journal survives a crash line by line */
 }
 
-static void
-ui_say(Ui *ui, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-static void
+int
+ui_threads(void)
+{
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    return n < 1 ? 1 : n > 64 ? 64 : (int)n;
+}
+
+void
 ui_say(Ui *ui, const char *fmt, ...)
 {
     va_list ap;
@@ -338,8 +344,7 @@ ui_img_job_submit(Ui *ui, int op, const UiArgs *args)
     snprintf(line + n, sizeof line - (size_t)n, " -o result%d.mha", ui->n_results);
     snprintf(j->source, sizeof j->source, "result%d.mha", ui->n_results);
     Job *job = job_new(j->title, ui_img_job_run, j, ui_img_job_free, ui_img_result_free, &e);
-    if (!job) {
-        ui_img_job_free(j);
+    if (!job) { /* job_new has freed j */
         ui_say(ui, "%s", e.msg);
         return;
     }
@@ -370,7 +375,18 @@ ui_jobs_collect(Ui *ui)
     Job *j;
     while ((j = sched_completed_pop(ui->sched)) != NULL) {
         JobState st = job_state(j);
-        bool vren = strncmp(job_name(j), "rendering", 9) == 0;
+        if (job_kind(j) == UI_JOB_OP) {
+            if (st == JOB_DONE) {
+                ui_op_collect(ui, j);
+            } else if (st == JOB_FAILED) {
+                ui_say(ui, "%s failed: %s", job_name(j), job_err(j)->msg);
+            } else if (st == JOB_CANCELLED) {
+                ui_say(ui, "cancelled: %s", job_name(j));
+            }
+            job_unref(j);
+            continue;
+        }
+        bool vren = job_kind(j) == UI_JOB_VREN;
         if (st == JOB_DONE && vren) {
             UiVrenResult *vr = job_take_result(j);
             if (vr) {
@@ -379,8 +395,7 @@ ui_jobs_collect(Ui *ui)
             }
         } else if (st == JOB_CANCELLED && vren && !ui_vren_win_of_job(ui, job_id(j))) {
             /* cancelled for a newer view of its window: nothing to say */
-        } else if (st == JOB_DONE
-                   && strncmp(job_name(j), UI_ISO_PREFIX, strlen(UI_ISO_PREFIX)) == 0) {
+        } else if (st == JOB_DONE && job_kind(j) == UI_JOB_ISO) {
             UiIsoResult *ir = job_take_result(j);
             if (ir) {
                 ui_iso_collect(ui, j, ir);
@@ -552,8 +567,7 @@ ui_vol_job_submit(Ui *ui, const char *op, const UiArgs *args)
     snprintf(j->title, sizeof j->title, "%d %s", ++ui->n_results, op);
     snprintf(j->source, sizeof j->source, "result%d.mha", ui->n_results);
     Job *job = job_new(j->title, ui_vol_job_run, j, ui_vol_job_free, ui_img_result_free, &e);
-    if (!job) {
-        ui_vol_job_free(j);
+    if (!job) { /* job_new has freed j */
         ui_say(ui, "%s", e.msg);
         return;
     }
@@ -775,7 +789,7 @@ ui_iso_job_run(void **out, void *ctx, Progress *pg, Err *e)
     return ERR_OK;
 }
 
-/* (UI_ISO_PREFIX: iso jobs' names start with it, which tells their results apart) */
+/* (iso jobs are told apart by their kind, UI_JOB_ISO) */
 
 static void
 ui_op_iso(Ui *ui, const UiArgs *a)
@@ -804,11 +818,11 @@ ui_op_iso(Ui *ui, const UiArgs *a)
     snprintf(name, sizeof name, UI_ISO_PREFIX " %d at %g%s", ++ui->n_results, j->o.level,
              j->o.step > 1 ? " (preview)" : "");
     Job *job = job_new(name, ui_iso_job_run, j, ui_iso_job_free, ui_iso_result_free, &e);
-    if (!job) {
-        ui_iso_job_free(j);
+    if (!job) { /* job_new has freed j */
         ui_say(ui, "%s", e.msg);
         return;
     }
+    job_set_kind(job, UI_JOB_ISO);
     if (sched_submit(ui->sched, job, &e)) {
         ui_say(ui, "%s", e.msg);
     } else {
@@ -1010,10 +1024,11 @@ ui_vren_submit(Ui *ui, UiWin *w, int preview)
                  w->preset, w->az, w->el, pv);
     }
     Job *job = job_new(name, ui_vren_job_run, j, ui_vren_job_free, ui_vren_result_free, &e);
-    if (!job) {
+    if (!job) { /* job_new has freed j */
         ui_say(ui, "%s", e.msg);
         return;
     }
+    job_set_kind(job, UI_JOB_VREN);
     if (sched_submit(ui->sched, job, &e)) {
         ui_say(ui, "%s", e.msg);
     } else {
@@ -1618,6 +1633,15 @@ ui_op_run(Ui *ui, int op, UiArgs *args)
     }
     const char *name = optable_ops[op].name;
     UiWin *w = (ui->focus >= 0 && ui->focus < ui->n_wins) ? ui->wins[ui->focus] : NULL;
+    /* the viewer's own ways with these: navigation, surface and render windows */
+    static const char *const own[] = { "slice", "convert", "iso", "render", "rehearse", "info" };
+    bool mine = false;
+    for (size_t k = 0; k < sizeof own / sizeof own[0]; k++) {
+        mine = mine || strcmp(name, own[k]) == 0;
+    }
+    if (!mine && ui_op_generic(ui, op_find(name), args)) {
+        return;
+    }
     if (strcmp(name, "quit") == 0) {
         ui->quit = true;
     } else if (strcmp(name, "open") == 0) {
