@@ -157,7 +157,7 @@ expect 2 "$A" rehearse $R --play --json -o "$T/p.apng"
 if command -v script >/dev/null 2>&1; then
     TERM=xterm-256color script -qec "$A rehearse $R --play --delay 1 -o $T/p" /dev/null \
         </dev/null >"$T/play" 2>&1
-    has "$T/play" "step 3/3  depth"
+    has "$T/play" "step 3 depth [0-9.]* mm  (3/3)"
     [ -s "$T/p_003.png" ] && ok || bad "--play: frames missing"
     n=$(/usr/bin/python3 -c "import sys; print(open(sys.argv[1], 'rb').read().count(b'\x1b8'))" \
         "$T/play")

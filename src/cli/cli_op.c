@@ -166,16 +166,22 @@ emit_image(const OpArgs *a, const OpResult *res, int repeat, int threads)
         }
     }
     const char *out = op_str(a, "output");
-    if (out) {
-        int rc = cli_img_write(out, im, lo, hi, !op_flag(a, "no-labels"));
-        if (rc) {
-            return rc;
-        }
+    int rc = out ? cli_img_write(out, im, lo, hi, !op_flag(a, "no-labels")) : CLI_OK;
+    rc = rc ? rc : cli_emit_depth(a, res);
+    /* the surface the image lies on (section --curve --surface OUT) */
+    const char *surf = op_args_find(a, "surface") >= 0 ? op_str(a, "surface") : NULL;
+    if (!rc && surf && res->mesh.n_tri > 0) {
+        rc = cli_mesh_picture(surf, a, res);
+    }
+    if (rc) {
+        return rc;
     }
     if (op_flag(a, "json")) {
         double mn, mx;
         img_range(im, &mn, &mx);
-        FILE *fp = out && strcmp(out, "-") == 0 ? stderr : stdout;
+        /* a picture on the terminal: the numbers go to stderr */
+        bool term = (out && strcmp(out, "-") == 0) || (surf && strcmp(surf, "-") == 0);
+        FILE *fp = term ? stderr : stdout;
         fprintf(fp, "{\"op\": \"%s\", \"width\": %d, \"height\": %d, \"spacing\": [%.9g, %.9g], "
                 "\"min\": %.9g, \"max\": %.9g, \"window\": [%.9g, %.9g], \"threads\": %d, "
                 "\"repeat\": %d, \"seconds\": %.9f", res->title[0] ? res->title : a->op->name,
@@ -205,6 +211,8 @@ cli_op_emit(const OpArgs *a, const OpResult *res, int repeat, int threads)
         return cli_emit_mesh(a, res);
     case OPR_PLOT:
         return cli_emit_plot(a, res);
+    case OPR_FRAMES:
+        return cli_emit_frames(a, res);
     default:
         break;
     }
@@ -258,7 +266,12 @@ cli_op_main(const Op *op, int argc, char **argv)
         return cli_usage(name, "no output given (-o OUT.png, -o - for the terminal, or --json)");
     }
     OpIn in;
-    int rc = cli_op_load(&a, &in);
+    int rc = cli_frames_check(&a);
+    if (rc) {
+        op_args_free(&a);
+        return rc;
+    }
+    rc = cli_op_load(&a, &in);
     if (rc) {
         op_args_free(&a);
         return rc;

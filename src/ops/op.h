@@ -101,6 +101,7 @@ typedef enum {
     OPR_MEASURES, /* named numbers with units */
     OPR_TEXT,     /* lines of text */
     OPR_NONE,     /* a viewer action with no result */
+    OPR_FRAMES,   /* an animation: frames (with captions), text and plot as TEXT/PLOT */
 } OpResKind;
 
 /* Ops flags. */
@@ -124,11 +125,24 @@ typedef struct OpMeasure {
     const char *unit;    /* "mm", "mm2", or NULL */
 } OpMeasure;
 
+/* One frame of a FRAMES result. */
+typedef struct OpFrame {
+    Img *img;            /* RGB 0..255 (owned) */
+    char caption[80];    /* "step 2 depth 10.00 mm": its line in the text and on a terminal */
+    char *json;          /* its JSON members "\"step\": 2, ..." (owned), or NULL */
+} OpFrame;
+
 typedef struct OpResult {
     OpResKind kind;
     Img *img;            /* IMAGE (owned) */
+    Img *depth;          /* IMAGE: its depth map too (mm, NaN where no surface; owned) */
     Vol *vol;            /* VOLUME (a reference) */
-    Mesh mesh;           /* MESH (owned; mesh_init'ed by op_result_init) */
+    Mesh mesh;           /* MESH (owned; mesh_init'ed by op_result_init); IMAGE: the
+                          * surface the image lies on in 3-D, when there is one */
+    float *mesh_rgb;     /* the mesh's vertex colours 0..255, 3 a vertex (owned), or NULL */
+    OpFrame *frames;     /* FRAMES (owned, n_frames) */
+    int n_frames;
+    int delay_ms;        /* FRAMES: each frame shown so long */
     double *x, *y, *y2;  /* PLOT (owned, n each; y2 may be NULL) */
     int n;
     int plot_style;      /* PLOT_LINES or PLOT_STEPS (show/plot.h) */
@@ -246,6 +260,9 @@ const double *op_vec(const OpArgs *a, const char *name, int *n);
  * unknown option, a malformed or out-of-range value is ERR_USAGE naming the
  * option and what is allowed.  *help is set for --help / -h. */
 int op_parse(OpArgs *a, const Op *op, int argc, char **argv, bool *help, Err *e);
+/* The same without the completeness check (op_args_complete): the viewer's
+ * `:` line, whose input and points may come from the focused window. */
+int op_parse_opts(OpArgs *a, const Op *op, int argc, char **argv, bool *help, Err *e);
 /* The command line of a ("anamica filter IN --op gaussian --sigma 2"), every
  * given field and positional argument, shell-quoted where needed, into a new
  * string (free()).  Defaulted fields are left out: they replay to the same. */

@@ -494,8 +494,15 @@ op_result_free(OpResult *r)
         return;
     }
     img_free(r->img);
+    img_free(r->depth);
     vol_unref(r->vol);
     mesh_done(&r->mesh);
+    free(r->mesh_rgb);
+    for (int i = 0; i < r->n_frames; i++) {
+        img_free(r->frames[i].img);
+        free(r->frames[i].json);
+    }
+    free(r->frames);
     free(r->x);
     free(r->y);
     free(r->y2);

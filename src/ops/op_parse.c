@@ -38,6 +38,13 @@ field_of(const OpArgs *a, const char *arg, const char **inl)
 int
 op_parse(OpArgs *a, const Op *op, int argc, char **argv, bool *help, Err *e)
 {
+    int rc = op_parse_opts(a, op, argc, argv, help, e);
+    return rc || *help ? rc : op_args_complete(a, e);
+}
+
+int
+op_parse_opts(OpArgs *a, const Op *op, int argc, char **argv, bool *help, Err *e)
+{
     op_args_init(a, op);
     *help = false;
     bool opts_done = false;
@@ -83,5 +90,5 @@ op_parse(OpArgs *a, const Op *op, int argc, char **argv, bool *help, Err *e)
             return rc;
         }
     }
-    return op_args_complete(a, e);
+    return ERR_OK;
 }

@@ -11,7 +11,7 @@
 
 #include "../alg/vren_acc.h"
 #include "../core/alloc.h"
-#include "op_frames.h"
+#include "op_vol.h"
 
 #define HUGE_V 1e30
 
@@ -182,13 +182,10 @@ setup_cuts(RenderJob *j, const char *s, Vol *vol, Err *e)
 static int
 setup_view(RenderJob *j, const OpArgs *a, Err *e)
 {
-    static const double side[][2] = {
-        { 0, 0 }, { 180, 0 }, { 90, 0 }, { -90, 0 }, { 0, 90 }, { 0, -90 },
-    };
-    int v = op_choice(a, "view");
     View *w = &j->o.view;
-    w->az = side[v < 0 ? 0 : v][0] + op_num(a, "azimuth");
-    w->el = side[v < 0 ? 0 : v][1] + op_num(a, "elevation");
+    view_side(op_choice(a, "view"), &w->az, &w->el);
+    w->az += op_num(a, "azimuth");
+    w->el += op_num(a, "elevation");
     w->el = w->el > 90 ? 90 : (w->el < -90 ? -90 : w->el);
     w->roll = op_num(a, "roll");
     w->zoom = op_num(a, "zoom");
@@ -248,7 +245,7 @@ op_render_setup(RenderJob *j, const OpArgs *a, Vol *vol, int threads, Err *e)
     j->o.threads = threads;
     j->max_error = render_op && op_has(a, "max-error") ? op_num(a, "max-error") : 0;
     double vmin, vmax;
-    vol_range(vol, &vmin, &vmax);
+    vol_range_once(vol, &vmin, &vmax);
     if ((rc = tf_from_spec(&j->o.tf, &ts, vmin, vmax, e))
         || (rc = setup_cuts(j, op_str(a, "cut"), vol, e))) {
         return rc;
@@ -342,18 +339,13 @@ picture(OpResult *res, const OpArgs *a, RenderJob *j, Vol *vol, const VrenBricks
         asec = now() - t0;
         o->step = acc.step;
     }
-    const char *dpath = j->render_op ? op_str(a, "depth") : NULL;
-    Img *im = NULL, *dp = NULL;
+    /* --depth: the map is made (the command line writes it) */
+    bool depth = j->render_op && op_has(a, "depth");
+    Img *im = NULL;
     double t0 = now();
-    rc = rc ? rc : vren_render(&im, dpath ? &dp : NULL, vol, o, pg, e);
+    rc = rc ? rc : vren_render(&im, depth ? &res->depth : NULL, vol, o, pg, e);
     double rsec = now() - t0;
     vren_bricks_free(own);
-    if (!rc && dpath && dp) {
-        char *cmd = op_format(a, e);
-        rc = op_frames_depth(dpath, dp, cmd, e);
-        free(cmd);
-    }
-    img_free(dp);
     if (rc) {
         img_free(im);
         return rc;
@@ -422,23 +414,18 @@ picture(OpResult *res, const OpArgs *a, RenderJob *j, Vol *vol, const VrenBricks
     return ERR_OK;
 }
 
-/* Every rehearsal step: frames (only with the command line's -o or --play),
- * the depths and the profile along the path (res TEXT, the profile also as
- * x, y). */
+/* Every rehearsal step: a frame each (res FRAMES, captioned with the step's
+ * depth), and the profile along the path (the text, also as x, y). */
 static int
 rehearse_all(OpResult *res, const OpArgs *a, RenderJob *j, Vol *vol, Progress *pg, Err *e)
 {
     RehearsePlan *pl = &j->plan;
-    OpFrames *fr = NULL;
-    char *cmd = op_format(a, e);
-    int rc = op_frames_open(&fr, op_str(a, "output"), pl->steps, (int)op_int(a, "delay"),
-                            op_flag(a, "play"), cmd, e);
+    res->frames = calloc((size_t)pl->steps, sizeof *res->frames);
     char *js = NULL, *tx = NULL;
     size_t jn = 0, tn = 0;
-    FILE *jf = rc ? NULL : open_memstream(&js, &jn), *tf = jf ? open_memstream(&tx, &tn) : NULL;
-    if (!rc && !tf) {
-        rc = err_set(e, ERR_NOMEM, "rehearsal: out of memory");
-    }
+    FILE *jf = res->frames ? open_memstream(&js, &jn) : NULL;
+    FILE *tf = jf ? open_memstream(&tx, &tn) : NULL;
+    int rc = tf ? ERR_OK : err_set(e, ERR_NOMEM, "rehearsal: out of memory");
     VrenBricks *br = NULL;
     if (!rc && !vol_values(vol, e)) {
         rc = e->code ? (int)e->code : ERR_NOMEM;
@@ -446,43 +433,25 @@ rehearse_all(OpResult *res, const OpArgs *a, RenderJob *j, Vol *vol, Progress *p
     rc = rc ? rc : vren_bricks_new(&br, vol, e);
     j->o.bricks = br;
     j->o.n_cuts = j->n_cuts + 1;
-    if (!rc) {
-        PUT(jf, "\"steps\": [");
-    }
     for (int s = 1; s <= pl->steps && !rc; s++) {
-        Img *im = NULL;
-        char path[4096];
+        OpFrame *fr = &res->frames[res->n_frames];
         double d = rehearse_depth(pl, s);
         rc = rehearse_cut(&j->cuts[j->n_cuts], pl, s, e);
-        rc = rc ? rc : vren_render(&im, NULL, vol, &j->o, pg, e);
-        rc = rc ? rc : op_frames_add(fr, im, s, d, path, sizeof path, e);
-        img_free(im);
+        rc = rc ? rc : vren_render(&fr->img, NULL, vol, &j->o, pg, e);
         if (rc) {
             break;
         }
-        bool apng = op_frames_apng(fr);
-        PUT(jf, "%s{\"step\": %d, \"depth_mm\": %.3f, \"frame\": ", s > 1 ? ", " : "", s, d);
-        put_jstr(jf, path);
-        PUT(jf, "%s", apng ? "" : "}");
-        if (apng) {
-            PUT(jf, ", \"index\": %d}", s);
-        }
-        PUT(tf, "step %d depth %.2f mm%s%s", s, d, path[0] ? " " : "", path);
-        if (apng) {
-            PUT(tf, " frame %d", s);
-        }
-        fputc('\n', tf);
+        res->n_frames++;
+        snprintf(fr->caption, sizeof fr->caption, "step %d depth %.2f mm", s, d);
+        fr->json = op_vol_strf("\"step\": %d, \"depth_mm\": %.3f", s, d);
+        rc = fr->json ? ERR_OK : err_set(e, ERR_NOMEM, "rehearsal: out of memory");
     }
     vren_bricks_free(br);
     double *dist = NULL, *val = NULL;
     int n = 0;
     rc = rc ? rc : rehearse_profile(&dist, &val, &n, vol, pl, 1.0, e);
     if (!rc) {
-        PUT(jf, "], \"length_mm\": %.3f, ", pl->length);
-        if (op_frames_apng(fr)) {
-            PUT(jf, "\"delay_ms\": %ld, ", op_int(a, "delay"));
-        }
-        PUT(jf, "\"profile\": [");
+        PUT(jf, "\"length_mm\": %.3f, \"profile\": [", pl->length);
         PUT(tf, "path length %.2f mm; profile (mm value):\n", pl->length);
         for (int i = 0; i < n; i++) {
             if (isnan(val[i])) {
@@ -500,9 +469,8 @@ rehearse_all(OpResult *res, const OpArgs *a, RenderJob *j, Vol *vol, Progress *p
     if (tf) {
         fclose(tf);
     }
-    int rc2 = op_frames_close(fr, rc == ERR_OK, e);
-    rc = rc ? rc : rc2;
-    free(cmd);
+    res->json = js;
+    res->text = tx;
     if (!rc && n > 0) {
         res->x = malloc(sizeof *res->x * (size_t)n);
         res->y = malloc(sizeof *res->y * (size_t)n);
@@ -517,13 +485,10 @@ rehearse_all(OpResult *res, const OpArgs *a, RenderJob *j, Vol *vol, Progress *p
     alloc_free(dist);
     alloc_free(val);
     if (rc) {
-        free(js);
-        free(tx);
-        return rc;
+        return rc; /* the caller frees what res holds */
     }
-    res->kind = OPR_TEXT;
-    res->json = js;
-    res->text = tx;
+    res->kind = OPR_FRAMES;
+    res->delay_ms = (int)op_int(a, "delay");
     snprintf(res->title, sizeof res->title, "rehearsal %.0f mm", pl->length);
     return ERR_OK;
 }

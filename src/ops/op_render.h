@@ -32,8 +32,8 @@ int op_render_setup(RenderJob *j, const OpArgs *a, Vol *vol, int threads, Err *e
 
 /* render's and rehearse's run with the viewer's bricks (NULL: made for the
  * call and timed apart, "bricks_seconds").  A rehearsal without --show-step
- * renders every step (a TEXT result: the steps and the profile, frames
- * written only when the command line gave -o); otherwise one IMAGE. */
+ * renders every step (a FRAMES result: a frame a step, and the profile as
+ * text and x, y); otherwise one IMAGE (with --depth, its depth map too). */
 int op_render_run(OpResult *res, const OpArgs *a, const OpIn *in, const VrenBricks *bricks,
                   Progress *pg, Err *e);
 

@@ -116,8 +116,8 @@ planar(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     return res->json ? ERR_OK : err_set(e, ERR_NOMEM, "out of memory");
 }
 
-/* The curved surface for --surface: res becomes a mesh result that keeps the
- * section as its image, with per-vertex colours in res->y (cli_mesh.c). */
+/* The curved surface for --surface: the image result carries its surface in
+ * 3-D too (res->mesh), coloured by the section's values (res->mesh_rgb). */
 static int
 surface(OpResult *res, const CSection *cs, Err *e)
 {
@@ -128,14 +128,12 @@ surface(OpResult *res, const CSection *cs, Err *e)
     if (!rc) {
         rc = section_val_rgb(&rgb, val, n, res->window[0], res->window[1], e);
     }
-    if (!rc && !(res->y = malloc(3 * n * sizeof *res->y + 1))) {
+    if (!rc && !(res->mesh_rgb = malloc(3 * n * sizeof *res->mesh_rgb + 1))) {
         rc = err_set(e, ERR_NOMEM, "out of memory");
     }
-    for (size_t i = 0; !rc && i < 3 * n; i++) {
-        res->y[i] = rgb[i];
+    if (!rc) {
+        memcpy(res->mesh_rgb, rgb, 3 * n * sizeof *res->mesh_rgb);
     }
-    res->n = (int)(3 * n);
-    res->kind = OPR_MESH;
     alloc_free(val);
     alloc_free(rgb);
     return rc;

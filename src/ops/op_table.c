@@ -68,8 +68,8 @@ const char *
 op_res_name(OpResKind k)
 {
     static const char *const names[] = { "image", "volume", "mesh", "plot", "measures", "text",
-                                         "none" };
-    return (unsigned)k <= OPR_NONE ? names[k] : "?";
+                                         "none", "frames" };
+    return (unsigned)k <= OPR_FRAMES ? names[k] : "?";
 }
 
 const char *
