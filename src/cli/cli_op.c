@@ -151,7 +151,9 @@ emit_image(const OpArgs *a, const OpResult *res, int repeat, int threads)
     err_clear(&e);
     int n;
     const double *w = op_vec(a, "window", &n);
-    if (w && op_given(a, "window")) {
+    /* --window is a display window of values: a colour picture (render,
+     * cutout) is shown as the run made it, whatever --window meant to it */
+    if (w && n == 2 && op_given(a, "window") && im->nc == 1) {
         lo = w[0];
         hi = w[1];
     } else if (res->window[1] > res->window[0]) {

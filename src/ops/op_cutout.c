@@ -28,9 +28,8 @@ static const OpField fields[] = {
     { .name = "el", .kind = OPF_NUMBER, .unit = "degrees", .min = -90, .max = 90,
       .def = OP_STR(CUTOUT_VIEW_EL), .help = "view elevation" },
     { .name = "size", .kind = OPF_TEXT, .def = CUTOUT_VIEW_SIZE, .help = "picture size WxH" },
-    /* TEXT, not the shared RANGE --window: that one is the output's display
-     * window, and this picture is RGB already */
-    { .name = "window", .kind = OPF_TEXT, .rule = "the 0.5 and 99.5 percentiles of the volume",
+    { .name = "window", .kind = OPF_RANGE, .min = -1e30, .max = 1e30,
+      .rule = "the 0.5 and 99.5 percentiles of the volume",
       .help = "LO:HI, the cut face's texture window" },
     { .name = "spacing", .kind = OPF_NUMBER, .unit = "mm", .min = 0, .max = 100, .step = 0.25,
       .flags = OPF_POSITIVE, .rule = "the finest voxel spacing",
@@ -40,20 +39,13 @@ static const OpField fields[] = {
 static int
 texture_window(CutOpts *o, const OpArgs *a, Vol *v, Err *e)
 {
-    const char *s = op_str(a, "window");
-    if (!s) {
+    int n;
+    const double *w = op_vec(a, "window", &n);
+    if (!w || n != 2) {
         return pctl_vol(v, 0.5, 99.5, &o->lo, &o->hi, e);
     }
-    char *end;
-    o->lo = strtod(s, &end);
-    const char *q = end + 1;
-    if (end != s && *end == ':') {
-        o->hi = strtod(q, &end);
-    }
-    if (end == s || end == q || *end || !isfinite(o->lo) || !isfinite(o->hi)
-        || !(o->lo < o->hi)) {
-        return err_set(e, ERR_USAGE, "--window '%s' is not LO:HI with LO < HI", s);
-    }
+    o->lo = w[0];
+    o->hi = w[1];
     return ERR_OK;
 }
 

@@ -357,16 +357,6 @@ picture(OpResult *res, const OpArgs *a, RenderJob *j, Vol *vol, const VrenBricks
         for (size_t i = 0; i < np; i++) {
             im->data[i] = isnan(im->data[i]) ? (float)o->tf.lo : im->data[i];
         }
-    } else if (op_given(a, "window")) {
-        /* --window also windows the command line's PNG; it is the grey of the
-         * cut walls here, so the colours are put where that window shows them
-         * unchanged */
-        double lo = o->tf.lo, k = (o->tf.hi - o->tf.lo) / 255.0;
-        for (size_t i = 0; i < np; i++) {
-            im->data[i] = (float)(lo + k * im->data[i]);
-        }
-        res->window[0] = o->tf.lo;
-        res->window[1] = o->tf.hi;
     }
     res->kind = OPR_IMAGE;
     res->img = im;
