@@ -213,5 +213,23 @@ sys.exit(px(sys.argv[1]) != px(sys.argv[2]))" "$T/r3.png" "$T/r_003.png" && ok \
 expect 0 "$A" render "$T/sph.nii" --mode surface --level 0 --cut "0:15,0:31,0:31;16:31,0:8,0:8" \
     --json -o "$T/c2.png"
 has "$T/out" '"cuts": 2'
+# --cut again adds a block (OPF_MULTI): the same picture as the blocks joined by ';'
+expect 0 "$A" render "$T/sph.nii" --mode surface --level 0 --cut 0:15,0:31,0:31 \
+    --cut 16:31,0:8,0:8 --json -o "$T/c3.png"
+has "$T/out" '"cuts": 2'
+/usr/bin/python3 -c "
+import sys, zlib, struct
+def px(p):
+    b = open(p, 'rb').read(); p, d = 8, b''
+    while p < len(b):
+        n, t = struct.unpack('>I4s', b[p:p + 8])
+        d += b[p + 8:p + 8 + n] if t == b'IDAT' else b''
+        p += 12 + n
+    return zlib.decompress(d)
+sys.exit(px(sys.argv[1]) != px(sys.argv[2]))" "$T/c2.png" "$T/c3.png" && ok \
+    || bad "--cut A --cut B differs from --cut 'A;B'"
+# any other option given twice is refused, not silently the last
+expect 2 "$A" render "$T/sph.nii" --mode surface --level 0 --az 10 --azimuth 20 -o "$T/x.png"
+has "$T/err" "--azimuth given twice"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

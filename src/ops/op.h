@@ -53,6 +53,9 @@ enum {
     OPF_CLI = 1u << 2,      /* command line only: not in the viewer's forms */
     OPF_NOFMT = 1u << 3,    /* never written by op_format (--json, --repeat ...) */
     OPF_POSITIVE = 1u << 4, /* NUMBER, POINT: > min rather than >= min */
+    OPF_MULTI = 1u << 5,    /* TEXT, POINTS: may be given again; the values accumulate,
+                             * joined by ';' (op_format writes them as repeated options).
+                             * Any other option given twice is a usage error. */
 };
 
 /* Where the viewer takes a field's value from when no form gives it. */

@@ -87,8 +87,27 @@ op_format(const OpArgs *a, Err *e)
         } else {
             snprintf(name, sizeof name, " --%s ", f->name);
         }
-        put(buf, len, &n, name);
-        op_quote(buf, len, &n, v->text);
+        if (!(f->flags & OPF_MULTI)) {
+            put(buf, len, &n, name);
+            op_quote(buf, len, &n, v->text);
+            continue;
+        }
+        /* each value its own option again: --cut A --cut B */
+        for (const char *p = v->text; *p;) {
+            size_t l = strcspn(p, ";");
+            char *one = strndup(p, l);
+            if (!one) {
+                free(buf);
+                err_set(e, ERR_NOMEM, "out of memory");
+                return NULL;
+            }
+            if (l > 0) {
+                put(buf, len, &n, name);
+                op_quote(buf, len, &n, one);
+            }
+            free(one);
+            p += l + (p[l] == ';');
+        }
     }
     if (n >= len) {
         free(buf);

@@ -1,5 +1,7 @@
 /* op_parse.c - a command line into an operation's arguments, strictly: every
  * option is a field of the table, every value is checked against it. */
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "op.h"
@@ -47,7 +49,7 @@ op_parse_opts(OpArgs *a, const Op *op, int argc, char **argv, bool *help, Err *e
 {
     op_args_init(a, op);
     *help = false;
-    bool opts_done = false;
+    bool opts_done = false, seen[OP_MAX_FIELDS] = { false };
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
         if (!opts_done && (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0)) {
@@ -85,7 +87,23 @@ op_parse_opts(OpArgs *a, const Op *op, int argc, char **argv, bool *help, Err *e
         if (!val[0]) {
             return err_set(e, ERR_USAGE, "--%s: the value is empty", f->name);
         }
-        int rc = op_args_set(a, f->name, val, e);
+        /* given again: an OPF_MULTI field adds the value (joined by ';'); for
+         * any other a second value would silently replace the first */
+        char *joined = NULL;
+        if (seen[k] && f->kind != OPF_FLAG) {
+            if (!(f->flags & OPF_MULTI)) {
+                return err_set(e, ERR_USAGE, "--%s given twice", f->name);
+            }
+            const char *old = a->val[k].text ? a->val[k].text : "";
+            size_t n = strlen(old) + strlen(val) + 2;
+            if (!(joined = malloc(n))) {
+                return err_set(e, ERR_NOMEM, "out of memory");
+            }
+            snprintf(joined, n, "%s;%s", old, val);
+        }
+        seen[k] = true;
+        int rc = op_args_set(a, f->name, joined ? joined : val, e);
+        free(joined);
         if (rc) {
             return rc;
         }

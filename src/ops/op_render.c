@@ -72,9 +72,9 @@
       .help = "sample distance along the rays" }, \
     { .name = "preview", .kind = OPF_INTEGER, .min = 1, .max = 64, .def = "1", \
       .help = "one ray per KxK pixels" }, \
-    { .name = "cut", .kind = OPF_TEXT, .rule = "none", \
-      .help = "cut away voxels X0:X1,Y0:Y1,Z0:Z1 (inclusive; several joined by ';'); the " \
-              "walls are opaque and show the grey values inside" }, \
+    { .name = "cut", .kind = OPF_TEXT, .rule = "none", .flags = OPF_MULTI, \
+      .help = "cut away voxels X0:X1,Y0:Y1,Z0:Z1 (inclusive; again for another block, or " \
+              "several joined by ';'); the walls are opaque and show the grey values inside" }, \
     { .name = "no-shade", .kind = OPF_FLAG, .help = "no Phong shading" }
 
 #define WHEN_REH "rehearse=yes"
