@@ -160,7 +160,7 @@ limits_refused_cleanly(void)
         }
         const char *nm[1] = { "a" };
         const Img *im[1] = { a };
-        T_EQ(calc_run(&o, s, nm, im, 1, &e), ERR_OK);
+        T_EQ(calc_run(&o, s, nm, im, 1, 1, &e), ERR_OK);
         if (o) {
             T_NEAR(o->data[0], 20000, 0);
             T_NEAR(o->data[3], 80000, 0);
@@ -197,14 +197,20 @@ test_img(int w, int h, int kind)
 }
 
 static Img *
-run1(const char *src, const Img *a, const Img *b, Err *e)
+run_th(const char *src, const Img *a, const Img *b, int threads, Err *e)
 {
     const char *nm[2] = { "a", "b" };
     const Img *im[2] = { a, b };
     Img *o = NULL;
     err_clear(e);
-    calc_run(&o, src, nm, im, b ? 2 : 1, e);
+    calc_run(&o, src, nm, im, b ? 2 : 1, threads, e);
     return o;
+}
+
+static Img *
+run1(const char *src, const Img *a, const Img *b, Err *e)
+{
+    return run_th(src, a, b, 1, e);
 }
 
 static void
@@ -326,6 +332,40 @@ functions_match_the_filters(void)
     img_free(a);
 }
 
+/* The threads argument reaches the filters an expression calls: one, three
+ * and all threads give the same bits as the filters on one thread, on an
+ * image big enough to be split (FILT_PAR_PIXELS). */
+static void
+threads_give_the_same_bits(void)
+{
+    enum { W = 256, H = 160 };
+    T_CHECK(W * H >= FILT_PAR_PIXELS);
+    Img *a = test_img(W, H, 1);
+    Err e;
+    if (!a) {
+        return;
+    }
+    Img *g = NULL, *l = NULL;
+    T_EQ(filt_gauss(&g, a, 2.5, 1, &e), ERR_OK);
+    T_EQ(filt_laplace(&l, a, 8, 1, &e), ERR_OK);
+    const char *src = "m = gauss(a, 2.5); b = m + laplace(a, 8)";
+    static const int counts[] = { 1, 3, 0 };
+    for (size_t c = 0; c < sizeof counts / sizeof counts[0]; c++) {
+        Img *o = run_th(src, a, NULL, counts[c], &e);
+        T_CHECK(o != NULL && g != NULL && l != NULL);
+        size_t bad = 0;
+        for (size_t i = 0; o && g && l && i < (size_t)W * H; i++) {
+            float want = (float)((double)g->data[i] + l->data[i]);
+            bad += memcmp(&o->data[i], &want, sizeof want) != 0;
+        }
+        T_EQ(bad, 0);
+        img_free(o);
+    }
+    img_free(g);
+    img_free(l);
+    img_free(a);
+}
+
 static void
 elementwise_functions_and_ieee(void)
 {
@@ -409,10 +449,10 @@ evaluation_errors(void)
     /* bad input names */
     const char *nm[2] = { "a", "a" };
     const Img *im[2] = { a, a };
-    T_EQ(calc_run(&o, "a", nm, im, 2, &e), ERR_USAGE);
+    T_EQ(calc_run(&o, "a", nm, im, 2, 1, &e), ERR_USAGE);
     T_CONTAINS(e.msg, "given twice");
     nm[0] = "sobel";
-    T_EQ(calc_run(&o, "a", nm, im, 1, &e), ERR_USAGE);
+    T_EQ(calc_run(&o, "a", nm, im, 1, 1, &e), ERR_USAGE);
     T_CONTAINS(e.msg, "'sobel' cannot name an image");
     T_CHECK(calc_name_ok("img_2"));
     T_CHECK(!calc_name_ok("2img"));
@@ -500,6 +540,7 @@ t_calc(void)
     T_RUN(limits_refused_cleanly);
     T_RUN(arithmetic_pixelwise);
     T_RUN(functions_match_the_filters);
+    T_RUN(threads_give_the_same_bits);
     T_RUN(elementwise_functions_and_ieee);
     T_RUN(evaluation_errors);
     T_RUN(allocation_failures_are_clean);

@@ -10,11 +10,6 @@
 #include "../core/alloc.h"
 #include "filt.h"
 
-/* Transitional (filt.h): the filters of an expression take their thread
- * count from filt_threads_set, which src/ops/op_calc.c sets, until
- * calc_eval and calc_run take a threads argument to pass down here. */
-#define CALC_FILT_THREADS filt_threads_compat()
-
 /* ---- functions ---- */
 
 typedef enum {
@@ -789,6 +784,7 @@ typedef struct CalcEnv {
     const CalcProg *p;
     CalcBind *b;
     int n, n_inputs;
+    int threads;          /* for the filters an expression calls (filt.h) */
     Err *e;
 } CalcEnv;
 
@@ -1095,22 +1091,22 @@ calc_call(CalcEnv *env, const CalcNode *n, CalcVal *out)
     case CALC_F_SOBELY: {
         FiltSobel w = f->fn == CALC_F_SOBEL ? FILT_SOBEL_MAG
                     : f->fn == CALC_F_SOBELX ? FILT_SOBEL_X : FILT_SOBEL_Y;
-        rc = filt_sobel(&res, a[0].im, w, CALC_FILT_THREADS, env->e);
+        rc = filt_sobel(&res, a[0].im, w, env->threads, env->e);
         break;
     }
     case CALC_F_GAUSS:
-        rc = filt_gauss(&res, a[0].im, a[1].num, CALC_FILT_THREADS, env->e);
+        rc = filt_gauss(&res, a[0].im, a[1].num, env->threads, env->e);
         break;
     case CALC_F_INVGAUSS:
-        rc = filt_invgauss(&res, a[0].im, a[1].num, a[2].num, CALC_FILT_THREADS, env->e);
+        rc = filt_invgauss(&res, a[0].im, a[1].num, a[2].num, env->threads, env->e);
         break;
     case CALC_F_LOWPASS:
     case CALC_F_HIGHPASS:
         rc = calc_whole(env, an[1], f, 1, a[1].num, &iv);
         if (!rc) {
             rc = f->fn == CALC_F_LOWPASS
-                 ? filt_lowpass(&res, a[0].im, iv, CALC_FILT_THREADS, env->e)
-                 : filt_highpass(&res, a[0].im, iv, CALC_FILT_THREADS, env->e);
+                 ? filt_lowpass(&res, a[0].im, iv, env->threads, env->e)
+                 : filt_highpass(&res, a[0].im, iv, env->threads, env->e);
         }
         break;
     case CALC_F_LAPLACE:
@@ -1122,7 +1118,7 @@ calc_call(CalcEnv *env, const CalcNode *n, CalcVal *out)
             }
         }
         if (!rc) {
-            rc = filt_laplace(&res, a[0].im, iv, CALC_FILT_THREADS, env->e);
+            rc = filt_laplace(&res, a[0].im, iv, env->threads, env->e);
         }
         break;
     case CALC_F_ABS:
@@ -1275,7 +1271,7 @@ calc_env_done(CalcEnv *env)
 
 int
 calc_eval(Img **out, const CalcProg *p, const char *const *names, const Img *const *imgs,
-          int n, Err *e)
+          int n, int threads, Err *e)
 {
     *out = NULL;
     if (n < 0 || n > CALC_INPUTS_MAX) {
@@ -1284,6 +1280,7 @@ calc_eval(Img **out, const CalcProg *p, const char *const *names, const Img *con
     CalcEnv env;
     memset(&env, 0, sizeof env);
     env.p = p;
+    env.threads = threads;
     env.e = e;
     env.b = alloc_zero((size_t)(n + p->n_stmt + 1), sizeof *env.b, "expression names", e);
     if (!env.b) {
@@ -1364,7 +1361,7 @@ calc_eval(Img **out, const CalcProg *p, const char *const *names, const Img *con
 
 int
 calc_run(Img **out, const char *src, const char *const *names, const Img *const *imgs, int n,
-         Err *e)
+         int threads, Err *e)
 {
     *out = NULL;
     CalcProg *p;
@@ -1372,7 +1369,7 @@ calc_run(Img **out, const char *src, const char *const *names, const Img *const 
     if (rc) {
         return rc;
     }
-    rc = calc_eval(out, p, names, imgs, n, e);
+    rc = calc_eval(out, p, names, imgs, n, threads, e);
     calc_free(p);
     return rc;
 }

@@ -58,13 +58,15 @@ void calc_dump(const CalcProg *p, char *buf, size_t cap);
 
 /* Evaluates with n named inputs (names[i] is imgs[i]); *out is a new image
  * with the size, spacing and position of the first image the result
- * derives from.  A result that is a number is an error (ERR_USAGE). */
+ * derives from.  A result that is a number is an error (ERR_USAGE).
+ * threads: passed to each filter the expression calls (filt.h: 0 = the
+ * online processors); every count gives bit-identical results. */
 int calc_eval(Img **out, const CalcProg *p, const char *const *names,
-              const Img *const *imgs, int n, Err *e);
+              const Img *const *imgs, int n, int threads, Err *e);
 
 /* calc_parse + calc_eval + calc_free. */
 int calc_run(Img **out, const char *src, const char *const *names, const Img *const *imgs,
-             int n, Err *e);
+             int n, int threads, Err *e);
 
 /* A valid image name: [A-Za-z_][A-Za-z0-9_]*, at most CALC_NAME_MAX
  * characters, and not a function name. */

@@ -1,6 +1,5 @@
-/* The definitions below are the new forms; the transitional macros of the
- * old ones are for callers. */
-#define FILT_NO_COMPAT
+/* filt.c - the 2-D filters of filt.h: separable Gaussian and box, Sobel,
+ * Laplacian; AVX2 inner loops with a plain C twin, row bands on par_for. */
 #include "filt.h"
 
 #include <math.h>
@@ -18,25 +17,6 @@
 #endif
 
 static atomic_int filt_simd_on = 1;
-
-/* Transitional (see filt.h): the count of the old calls without threads. */
-static atomic_int filt_compat_threads = 1;
-
-int filt_threads_set(int n);
-int filt_threads_compat(void);
-
-int
-filt_threads_set(int n)
-{
-    n = n < 1 ? 1 : (n > FILT_THREADS_MAX ? FILT_THREADS_MAX : n);
-    return atomic_exchange(&filt_compat_threads, n);
-}
-
-int
-filt_threads_compat(void)
-{
-    return atomic_load(&filt_compat_threads);
-}
 
 int
 filt_simd_set(int on)

@@ -31,7 +31,11 @@ void alloc_free(void *p);
 size_t alloc_limit_get(void);
 void alloc_limit_set(size_t bytes);
 
-/* Tests: make the n-th allocation from now fail (0 disables). */
+/* Fault injection, for tests: the n-th alloc_array / alloc_zero from now,
+ * on any thread, fails as a real shortage does (NULL, ERR_NOMEM, "... out of
+ * memory (injected fault)"); n <= 0 disarms.  Unarmed it costs one atomic
+ * load per allocation.  A test arms it right before the calls it examines
+ * and disarms it after (the countdown is process-wide). */
 void alloc_fail_after(long n);
 
 /* For a program's main: image-sized blocks (a frame, a slice) that come and

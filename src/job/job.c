@@ -6,6 +6,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "../core/alloc.h"
 #include "job_impl.h"
 
 static atomic_ullong job_next_id = 1;
@@ -26,7 +27,9 @@ Job *
 job_new(const char *name, JobRunFn run, void *ctx, JobFreeFn ctx_free, JobFreeFn result_free,
         Err *e)
 {
-    Job *j = calloc(1, sizeof *j);
+    /* why alloc_zero: the checked allocation every module uses, whose
+     * fault injection (alloc_fail_after) the tests arm to reach this path */
+    Job *j = alloc_zero(1, sizeof *j, "job", NULL);
     if (!j) {
         if (ctx && ctx_free) {
             ctx_free(ctx);
@@ -73,7 +76,7 @@ job_unref(Job *j)
     if (j->ctx && j->ctx_free) {
         j->ctx_free(j->ctx);
     }
-    free(j);
+    alloc_free(j);
 }
 
 JobState

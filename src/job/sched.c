@@ -16,6 +16,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "../core/alloc.h"
 #include "job_impl.h"
 
 struct Sched {
@@ -168,19 +169,19 @@ sched_new(Sched **out, int n_workers, Err *e)
         long nc = sysconf(_SC_NPROCESSORS_ONLN);
         n_workers = nc < 1 ? 1 : nc > SCHED_MAX_WORKERS ? SCHED_MAX_WORKERS : (int)nc;
     }
-    Sched *s = calloc(1, sizeof *s);
+    Sched *s = alloc_zero(1, sizeof *s, "scheduler", e);
     if (!s) {
-        return err_set(e, ERR_NOMEM, "scheduler: out of memory");
+        return ERR_NOMEM;
     }
-    s->threads = calloc((size_t)n_workers, sizeof *s->threads);
+    s->threads = alloc_zero((size_t)n_workers, sizeof *s->threads, "scheduler threads", e);
     if (!s->threads) {
-        free(s);
-        return err_set(e, ERR_NOMEM, "scheduler: out of memory");
+        alloc_free(s);
+        return ERR_NOMEM;
     }
     int rc = sched_pipe_init(s, e);
     if (rc) {
-        free(s->threads);
-        free(s);
+        alloc_free(s->threads);
+        alloc_free(s);
         return rc;
     }
     pthread_mutex_init(&s->mu, NULL);
@@ -398,8 +399,8 @@ sched_free(Sched *s)
     pthread_cond_destroy(&s->idle_cv);
     pthread_cond_destroy(&s->work_cv);
     pthread_mutex_destroy(&s->mu);
-    free(s->threads);
-    free(s);
+    alloc_free(s->threads);
+    alloc_free(s);
 }
 
 int

@@ -9,7 +9,6 @@
 #include <string.h>
 
 #include "../alg/calc.h"
-#include "../alg/filt.h"
 #include "op.h"
 
 #define N_IN ((int)(sizeof ((OpIn *)0)->imgs / sizeof ((OpIn *)0)->imgs[0]))
@@ -108,14 +107,13 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
         names[n] = name[n];
         imgs[n++] = in->imgs[i];
     }
-    filt_threads_set(in->threads); /* the filters an expression calls */
     CalcProg *prog;
     int rc = calc_parse(&prog, expr, e);
     if (rc) {
         return rc;
     }
     Img *out = NULL;
-    rc = calc_eval(&out, prog, names, imgs, n, e);
+    rc = calc_eval(&out, prog, names, imgs, n, in->threads, e);
     const char *on = calc_output_name(prog);
     char *jo = json_str(on ? on : ""), *je = json_str(expr);
     calc_free(prog);

@@ -29,27 +29,27 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     int op = op_choice(a, "op");
     double sigma = op_has(a, "sigma") ? op_num(a, "sigma") : op == F_INVG ? 2.0 : 1.0;
     int size = (int)op_int(a, "size");
-    filt_threads_set(in->threads);
+    int th = in->threads;
     Img *r = NULL;
     int rc;
     switch (op) {
     case F_GAUSS:
-        rc = filt_gauss(&r, in->img, sigma, e);
+        rc = filt_gauss(&r, in->img, sigma, th, e);
         break;
     case F_LOW:
-        rc = filt_lowpass(&r, in->img, size, e);
+        rc = filt_lowpass(&r, in->img, size, th, e);
         break;
     case F_INVG:
-        rc = filt_invgauss(&r, in->img, sigma, op_num(a, "amount"), e);
+        rc = filt_invgauss(&r, in->img, sigma, op_num(a, "amount"), th, e);
         break;
     case F_HIGH:
-        rc = filt_highpass(&r, in->img, size, e);
+        rc = filt_highpass(&r, in->img, size, th, e);
         break;
     case F_SOBEL:
-        rc = filt_sobel(&r, in->img, (FiltSobel)op_choice(a, "component"), e);
+        rc = filt_sobel(&r, in->img, (FiltSobel)op_choice(a, "component"), th, e);
         break;
     default:
-        rc = filt_laplace(&r, in->img, op_choice(a, "neighbours") == 1 ? 8 : 4, e);
+        rc = filt_laplace(&r, in->img, op_choice(a, "neighbours") == 1 ? 8 : 4, th, e);
         break;
     }
     if (rc) {

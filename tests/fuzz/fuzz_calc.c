@@ -60,7 +60,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     calc_dump(p, dump, sizeof dump);
     const char *names[3] = { "a", "b", "c" };
     Img *out = NULL;
-    int rc = calc_eval(&out, p, names, (const Img *const *)g_img, 3, &e);
+    int rc = calc_eval(&out, p, names, (const Img *const *)g_img, 3, 1, &e);
     if (rc == ERR_OK) {
         if (!out || out->w < 1 || out->h < 1) {
             abort();
