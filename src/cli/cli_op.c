@@ -84,6 +84,7 @@ cli_op_load(const OpArgs *a, OpIn *in)
             ii.in.n_paths = 1;
             ii.axis = op_str(a, "axis");
             ii.index = op_str(a, "index");
+            ii.neurological = op_flag(a, "neurological");
             Img *im;
             int rc = cli_img_load(&ii, &im);
             if (rc) {

@@ -43,6 +43,42 @@ main_help(FILE *fp)
             "the memory one volume may take.\n");
 }
 
+/* `anamica measure [--help]`: a group word of the OP_SUBCMD ops (measure_area
+ * is `measure area`) without a sub-command of the table.  Returns -1 when
+ * word names no group. */
+static int
+group_main(int argc, char **argv)
+{
+    const char *word = argv[1];
+    size_t l = strlen(word);
+    char subs[512] = "";
+    size_t n = 0;
+    for (int i = 0; i < op_table_n; i++) {
+        const Op *op = op_table[i];
+        if ((op->flags & OP_SUBCMD) && !(op->flags & OP_UI) && strncmp(op->name, word, l) == 0
+            && op->name[l] == '_' && n < sizeof subs) {
+            n += (size_t)snprintf(subs + n, sizeof subs - n, "%s%s", n ? ", " : "",
+                                  op->name + l + 1);
+        }
+    }
+    if (n == 0) {
+        return -1;
+    }
+    if (argc < 3 || !cli_is_help(argv[2])) {
+        return cli_usage(word, argc < 3 ? "give a sub-command: %s" : "unknown sub-command "
+                         "'%s' (%s)", argc < 3 ? subs : argv[2], subs);
+    }
+    for (int i = 0; i < op_table_n; i++) {
+        const Op *op = op_table[i];
+        if ((op->flags & OP_SUBCMD) && !(op->flags & OP_UI) && strncmp(op->name, word, l) == 0
+            && op->name[l] == '_') {
+            op_help(stdout, op);
+            printf("\n");
+        }
+    }
+    return CLI_OK;
+}
+
 int
 main(int argc, char **argv)
 {
@@ -74,6 +110,10 @@ main(int argc, char **argv)
     const Op *op = op_find_argv(argc - 1, argv + 1, &used);
     if (op) {
         return cli_op_main(op, argc - used, argv + used);
+    }
+    int rc = group_main(argc, argv);
+    if (rc >= 0) {
+        return rc;
     }
     for (int i = 0; i < cli_n_cmds; i++) {
         if (strcmp(argv[1], cli_cmds[i].name) == 0) {

@@ -160,6 +160,40 @@ parse_list(const char *s, char sep, double *v, int max)
     }
 }
 
+/* A shape's numbers: ',' between the numbers of a point, ';' or spaces
+ * between points (as POINTS takes them), or ',' throughout.  Returns the
+ * count, or -1. */
+static int
+parse_roi_numbers(const char *s, double *v, int max)
+{
+    int n = 0;
+    const char *p = s + strspn(s, " ");
+    while (*p) {
+        char tok[64];
+        size_t len = strcspn(p, ",; ");
+        if (len == 0 || len >= sizeof tok || n >= max) {
+            return -1;
+        }
+        memcpy(tok, p, len);
+        tok[len] = '\0';
+        if (!parse_num(tok, &v[n++])) {
+            return -1;
+        }
+        p += len;
+        size_t sp = strspn(p, " ");
+        if (p[sp] == ',') {
+            p += sp + 1;
+            p += strspn(p, " ");
+            if (!*p) {
+                return -1; /* a trailing ',' */
+            }
+        } else {
+            p += strspn(p, "; ");
+        }
+    }
+    return n;
+}
+
 static int
 choice_index(const char *choices, const char *s)
 {
@@ -177,6 +211,15 @@ choice_index(const char *choices, const char *s)
 }
 
 static const char *const roi_kinds[] = { "rect", "poly", "circle", "bspline" };
+
+/* How a point of dims numbers is written, for messages. */
+static const char *
+point_form(int dims)
+{
+    static const char *const forms[] = { "", "X", "X,Y", "X,Y,Z", "A,B,C,D", "A,B,C,D,E",
+                                         "X,Y,Z,NX,NY,NZ" };
+    return dims >= 1 && dims <= 6 ? forms[dims] : "N,N,...";
+}
 
 /* Parses text for f into v (v->v allocated); ERR_USAGE with the message. */
 static int
@@ -228,10 +271,10 @@ val_parse(const OpField *f, const char *text, OpVal *v, Err *e)
     case OPF_POINTS: {
         int dims = f->dims > 0 ? f->dims : 3;
         if (f->kind == OPF_POINT) {
-            n = parse_list(text, ',', tmp, dims);
+            n = parse_list(text, ',', tmp, OP_MAX_POINTS);
             if (n != dims) {
-                return err_set(e, ERR_USAGE, "--%s '%s' is not %s", f->name, text,
-                               dims == 2 ? "X,Y" : "X,Y,Z");
+                return err_set(e, ERR_USAGE, "--%s '%.60s' is not %s (%d numbers)", f->name,
+                               text, point_form(dims), dims);
             }
         } else {
             /* points "x,y;x,y" (a ';' or a space between points) */
@@ -247,8 +290,8 @@ val_parse(const OpField *f, const char *text, OpVal *v, Err *e)
                 memcpy(tok, p, len);
                 tok[len] = '\0';
                 if (parse_list(tok, ',', tmp + n, dims) != dims) {
-                    return err_set(e, ERR_USAGE, "--%s: point '%s' is not %s", f->name, tok,
-                                   dims == 2 ? "X,Y" : "X,Y,Z");
+                    return err_set(e, ERR_USAGE, "--%s: point '%s' is not %s (%d numbers)",
+                                   f->name, tok, point_form(dims), dims);
                 }
                 n += dims;
                 p += len;
@@ -302,10 +345,20 @@ val_parse(const OpField *f, const char *text, OpVal *v, Err *e)
                            "circle:CX,CY,R, poly:X,Y,..., bspline:X,Y,...)", f->name, text);
         }
         tmp[0] = k;
-        int m = parse_list(c + 1, ',', tmp + 1, (int)(sizeof tmp / sizeof *tmp) - 1);
-        if (m < 3) {
+        int m = parse_roi_numbers(c + 1, tmp + 1, (int)(sizeof tmp / sizeof *tmp) - 1);
+        if (m < 0) {
             return err_set(e, ERR_USAGE, "--%s '%.60s': the shape's numbers are malformed",
                            f->name, text);
+        }
+        /* rect and circle: so many numbers; poly and bspline: whole points */
+        static const int want[] = { 4, -2, 3, -2 };
+        static const char *const form[] = { "X0,Y0,X1,Y1", "points X,Y;X,Y;...", "X,Y,R",
+                                            "points X,Y;X,Y;..." };
+        if (want[k] > 0 ? m != want[k] : (m == 0 || m % 2)) {
+            return err_set(e, ERR_USAGE, "--%s %s takes %s (%s), not %d numbers ('%.60s')",
+                           f->name, roi_kinds[k], form[k],
+                           want[k] > 0 ? (k == 0 ? "4 numbers" : "3 numbers") : "pairs", m,
+                           text);
         }
         n = m + 1;
         break;

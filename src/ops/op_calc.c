@@ -16,13 +16,6 @@
 static const OpField fields[] = {
     { .name = "expr", .kind = OPF_TEXT, .rule = "the first argument",
       .help = "the expression, e.g. 'b = a - gauss(a, 2)' (one that starts with '-' goes here)" },
-    /* the slice of a volume input, as for one image (the shared slice group
-     * is added for OPI_IMAGE only) */
-    { .name = "axis", .kind = OPF_CHOICE, .choices = "axial|coronal|sagittal", .def = "axial",
-      .help = "a volume input: the plane of the slice taken (every input)", .flags = OPF_CLI },
-    { .name = "index", .kind = OPF_INTEGER, .min = 0, .max = 65535,
-      .rule = "the middle slice", .help = "a volume input: the slice's voxel index",
-      .flags = OPF_CLI },
 };
 
 /* s as a quoted JSON string, in a new buffer (free()), or NULL. */

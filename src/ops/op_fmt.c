@@ -57,12 +57,14 @@ op_format(const OpArgs *a, Err *e)
     char name[80];
     put(buf, len, &n, "anamica ");
     put(buf, len, &n, op_cli_name(a->op, name, sizeof name));
+    /* an argument that starts with '-' would read as an option (a calc
+     * expression '-a'): then every argument goes last, after "--" */
+    bool dash = false;
     for (int i = 0; i < a->n_pos; i++) {
+        dash = dash || (a->pos[i][0] == '-' && a->pos[i][1]);
+    }
+    for (int i = 0; i < a->n_pos && !dash; i++) {
         put(buf, len, &n, " ");
-        /* an argument that starts with '-' would read as an option */
-        if (a->pos[i][0] == '-' && a->pos[i][1]) {
-            put(buf, len, &n, "./");
-        }
         op_quote(buf, len, &n, a->pos[i]);
     }
     /* the input's options next to it, then the op's own, then the output's */
@@ -108,6 +110,13 @@ op_format(const OpArgs *a, Err *e)
             free(one);
             p += l + (p[l] == ';');
         }
+    }
+    if (dash) {
+        put(buf, len, &n, " --");
+    }
+    for (int i = 0; i < a->n_pos && dash; i++) {
+        put(buf, len, &n, " ");
+        op_quote(buf, len, &n, a->pos[i]);
     }
     if (n >= len) {
         free(buf);

@@ -84,7 +84,7 @@ op_groups_add(OpArgs *a)
     if (op->flags & OP_LABELS) {
         add(a, &g_labels);
     }
-    if (op->in == OPI_IMAGE) {
+    if (op->in == OPI_IMAGE || op->in == OPI_IMAGES) {
         for (int i = 0; i < N(g_slice); i++) {
             add(a, &g_slice[i]);
         }

@@ -97,9 +97,13 @@ help_field(FILE *fp, const OpField *f)
         n += (size_t)snprintf(more + n, sizeof more - n, "%srequired", n ? "; " : "");
     }
     if (f->when && n < sizeof more) {
+        /* "op=gaussian|invgauss": with --op gaussian|invgauss; "rehearse=yes" or
+         * "rehearse" (a flag): with --rehearse */
         const char *eq = strchr(f->when, '=');
-        n += (size_t)snprintf(more + n, sizeof more - n, "%swith --%.*s %s", n ? "; " : "",
-                              eq ? (int)(eq - f->when) : 0, f->when, eq ? eq + 1 : f->when);
+        bool flag = !eq || strcmp(eq + 1, "yes") == 0;
+        n += (size_t)snprintf(more + n, sizeof more - n, "%swith --%.*s%s%s", n ? "; " : "",
+                              eq ? (int)(eq - f->when) : (int)strlen(f->when), f->when,
+                              flag ? "" : " ", flag ? "" : eq + 1);
     }
     char line[1024];
     snprintf(line, sizeof line, "%s%s%s%s", f->help, more[0] ? " (" : "", more,

@@ -75,16 +75,8 @@ roi_of(Roi **roi, RoiKind *kind, const OpArgs *a, Err *e)
     if (op_given(a, "shape") && strcmp(shape, kind_opt[k]) != 0) {
         return err_set(e, ERR_USAGE, "roi: --shape %s but --region is a %s", shape, kind_opt[k]);
     }
+    /* the ROI kind checked the count of numbers for the shape */
     int m = nv - 1;
-    if ((k == ROI_RECT && m != 4) || (k == ROI_CIRCLE && m != 3)) {
-        return err_set(e, ERR_USAGE, "roi: --region %s takes %s (%d numbers), got %d",
-                       kind_opt[k], k == ROI_RECT ? "X0,Y0,X1,Y1" : "X,Y,R",
-                       k == ROI_RECT ? 4 : 3, m);
-    }
-    if ((k == ROI_POLY || k == ROI_BSPLINE) && m % 2) {
-        return err_set(e, ERR_USAGE, "roi: --region %s takes points X,Y,X,Y,...: %d numbers is "
-                       "not whole points", kind_opt[k], m);
-    }
     return roi_new(roi, k, v + 1, m / 2, e);
 }
 
