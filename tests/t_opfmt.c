@@ -1,11 +1,13 @@
 /* t_opfmt.c - the table's parsing and formatting rules: repeated options
  * (OPF_MULTI accumulates, any other is refused), an argument starting with
  * '-' written after "--", the ROI kind's separators and counts, a point's
- * count in its message, and a `.when` in --help. */
+ * count in its message, a `.when` in --help, and an OPF_INFILE field's file
+ * handed to the run in OpIn (measure volume reads no file itself). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "../src/alg/phantom.h"
 #include "../src/ops/op.h"
 #include "t.h"
 
@@ -127,6 +129,36 @@ tf_when(void)
     free(buf);
 }
 
+static void
+tf_infile(void)
+{
+    Vol *v = NULL;
+    Err e;
+    T_EQ(phantom_make(&v, PHANTOM_SPHERE, 16, 1.0, NULL, &e), ERR_OK);
+    OpArgs a;
+    T_EQ(parse_line(&a, "measure_volume", "volume sph.nii --contours /nonexistent.json", &e),
+         ERR_OK);
+    OpIn in;
+    memset(&in, 0, sizeof in);
+    in.vol = v;
+    in.threads = 1;
+    OpResult r;
+    op_result_init(&r);
+    /* not loaded: the run refuses rather than opening it */
+    T_EQ(a.op->run(&r, &a, &in, NULL, &e), ERR_USAGE);
+    T_CONTAINS(e.msg, "not read");
+    static char js[] = "{\"contours\": [{\"slice\": 7, \"points\": [[4, 4], [10, 4], "
+                       "[10, 10], [4, 10]]}]}";
+    in.files[0] = (OpInFile){ "contours", "/nonexistent.json", js, sizeof js - 1 };
+    in.n_files = 1;
+    T_EQ(a.op->run(&r, &a, &in, NULL, &e), ERR_OK);
+    T_STREQ(r.m[0].name, "volume_mm3");
+    T_CHECK(r.m[0].value > 0);
+    op_result_free(&r);
+    op_args_free(&a);
+    vol_unref(v);
+}
+
 void t_opfmt(void);
 
 void
@@ -137,4 +169,5 @@ t_opfmt(void)
     T_RUN(tf_roi);
     T_RUN(tf_point);
     T_RUN(tf_when);
+    T_RUN(tf_infile);
 }

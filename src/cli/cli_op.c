@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include "../alg/pctl.h"
+#include "../core/alloc.h"
+#include "../io/rfile.h"
 #include "cli.h"
 #include "cli_op.h"
 #include "../ops/op_groups.h"
@@ -58,11 +60,50 @@ cli_op_in_free(OpIn *in)
     for (int i = 0; i < in->n_imgs; i++) {
         img_free((Img *)in->imgs[i]);
     }
+    for (int i = 0; i < in->n_files; i++) {
+        alloc_free(in->files[i].data);
+    }
     memset(in, 0, sizeof *in);
 }
 
+/* The files of the OPF_INFILE fields given (gzip allowed). */
+static int
+load_files(const OpArgs *a, OpIn *in)
+{
+    for (int i = 0; i < a->n; i++) {
+        const OpField *f = a->f[i];
+        const char *path = a->val[i].has ? a->val[i].text : NULL;
+        if (!(f->flags & OPF_INFILE) || !path || in->n_files >= OP_MAX_INFILES) {
+            continue;
+        }
+        Err e;
+        err_clear(&e);
+        OpInFile *fl = &in->files[in->n_files];
+        if (rfile_slurp(path, OP_INFILE_MAX, &fl->data, &fl->len, &e)) {
+            return cli_fail(&e);
+        }
+        fl->field = f->name;
+        fl->path = path;
+        in->n_files++;
+    }
+    return CLI_OK;
+}
+
+static int load_input(const OpArgs *a, OpIn *in);
+
 int
 cli_op_load(const OpArgs *a, OpIn *in)
+{
+    int rc = load_input(a, in);
+    rc = rc ? rc : load_files(a, in);
+    if (rc) {
+        cli_op_in_free(in);
+    }
+    return rc;
+}
+
+static int
+load_input(const OpArgs *a, OpIn *in)
 {
     memset(in, 0, sizeof *in);
     in->threads = cli_op_threads(a);

@@ -56,6 +56,8 @@ enum {
     OPF_MULTI = 1u << 5,    /* TEXT, POINTS: may be given again; the values accumulate,
                              * joined by ';' (op_format writes them as repeated options).
                              * Any other option given twice is a usage error. */
+    OPF_INFILE = 1u << 6,   /* PATH: a file the run reads; the caller loads its bytes into
+                             * OpIn (op_in_file), so the run itself opens no file */
 };
 
 /* Where the viewer takes a field's value from when no form gives it. */
@@ -179,6 +181,17 @@ typedef struct OpArgs {
     int n_pos;
 } OpArgs;
 
+#define OP_MAX_INFILES 4
+#define OP_INFILE_MAX (64u << 20) /* bytes of one OPF_INFILE file (gzip: decompressed) */
+
+/* The bytes of an OPF_INFILE field's file. */
+typedef struct OpInFile {
+    const char *field;               /* the field's name ("contours") */
+    const char *path;                /* its value: the file, for messages */
+    char *data;                      /* len bytes and a NUL (the caller's) */
+    size_t len;
+} OpInFile;
+
 /* What a run function reads: its input, already loaded by the caller. */
 typedef struct OpIn {
     const Img *img;                  /* OPI_IMAGE */
@@ -187,6 +200,8 @@ typedef struct OpIn {
     const char *names[16];
     int n_imgs;
     int threads;                     /* worker threads for this call (>= 1) */
+    OpInFile files[OP_MAX_INFILES];  /* the OPF_INFILE fields given */
+    int n_files;
 } OpIn;
 
 typedef int (*OpRunFn)(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e);
@@ -279,6 +294,9 @@ void op_help(FILE *fp, const Op *op);
 void op_json(FILE *fp);
 /* Shell completion script: "bash" or "zsh". */
 int op_completion(FILE *fp, const char *shell, Err *e);
+
+/* The file of OPF_INFILE field name that the caller read, or NULL. */
+const OpInFile *op_in_file(const OpIn *in, const char *name);
 
 /* ---- results ---- */
 

@@ -531,6 +531,17 @@ op_vec(const OpArgs *a, const char *name, int *n)
     return v && v->has ? v->v : NULL;
 }
 
+const OpInFile *
+op_in_file(const OpIn *in, const char *name)
+{
+    for (int i = 0; i < in->n_files; i++) {
+        if (strcmp(in->files[i].field, name) == 0) {
+            return &in->files[i];
+        }
+    }
+    return NULL;
+}
+
 /* ---- results ---- */
 
 void

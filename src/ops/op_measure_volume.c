@@ -14,7 +14,7 @@
 #include "op_measure.h"
 
 static const OpField fields[] = {
-    { .name = "contours", .kind = OPF_PATH, .flags = OPF_REQUIRED,
+    { .name = "contours", .kind = OPF_PATH, .flags = OPF_REQUIRED | OPF_INFILE,
       .help = "the contours file (JSON: {\"axis\": \"z\", \"contours\": [{\"slice\": K, "
               "\"points\": [[x, y], ...]}, ...]})" },
     { .name = "gap", .kind = OPF_NUMBER, .unit = "mm", .min = 0, .max = 1000, .def = "0",
@@ -155,8 +155,13 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
         return err_set(e, ERR_USAGE, "--size '%s' is not WxH, each 16 .. 8192 pixels",
                        op_str(a, "size"));
     }
+    /* the caller read the file (OPF_INFILE) */
+    const OpInFile *cf = op_in_file(in, "contours");
+    if (!cf) {
+        return err_set(e, ERR_USAGE, "--contours %s: the file was not read", cpath);
+    }
     Contours ct;
-    int rc = contour_read(&ct, cpath, e);
+    int rc = contour_parse(&ct, cf->data, cf->len, cf->path, e);
     if (rc) {
         return rc;
     }
