@@ -307,8 +307,8 @@ op_completion(FILE *fp, const char *shell, Err *e)
         char *sp = strchr(name, ' ');
         if (sp) {
             *sp = '\0';
-            fprintf(fp, "    %s)\n        if [ \"$COMP_CWORD\" -eq 2 ]; then COMPREPLY=($(compgen -W"
-                    " \"", name);
+            fprintf(fp, "    %s)\n        if [ \"$COMP_CWORD\" -eq 2 ]; then "
+                    "COMPREPLY=($(compgen -W \"", name);
             for (int k = 0; k < op_table_n; k++) {
                 char n2[80];
                 op_cli_name(op_table[k], n2, sizeof n2);
