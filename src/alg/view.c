@@ -206,3 +206,14 @@ camera_dir_to_world(const Camera *c, const double cam[3], double world[3])
         world[i] = cam[0] * c->right[i] + cam[1] * c->up[i] - cam[2] * c->fwd[i];
     }
 }
+
+void
+view_side(int k, double *az, double *el)
+{
+    static const double side[][2] = {
+        { 0, 0 }, { 180, 0 }, { 90, 0 }, { -90, 0 }, { 0, 90 }, { 0, -90 },
+    };
+    k = k < 0 || k > 5 ? 0 : k;
+    *az = side[k][0];
+    *el = side[k][1];
+}

@@ -51,6 +51,12 @@ typedef struct View {
 /* az 0, el 0, roll 0, zoom 1, orthographic, 30 degrees, 512x512, centre NaN. */
 void view_default(View *v);
 
+/* The sides a view is named by, in VIEW_SIDES order ("front|back|left|right|
+ * top|bottom"): side k is seen from azimuth, elevation *az, *el (degrees);
+ * k out of range is the front. */
+#define VIEW_SIDES "front|back|left|right|top|bottom"
+void view_side(int k, double *az, double *el);
+
 typedef struct Camera {
     int w, h;
     bool perspective;

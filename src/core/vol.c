@@ -272,6 +272,24 @@ vol_range(const Vol *v, double *lo, double *hi)
 }
 
 void
+vol_range_once(const Vol *v, double *lo, double *hi)
+{
+    Vol *m = (Vol *)v; /* the cache is not part of the value */
+    if (atomic_load_explicit(&m->range_state, memory_order_acquire) == 2) {
+        *lo = m->range_c[0];
+        *hi = m->range_c[1];
+        return;
+    }
+    vol_range(v, lo, hi);
+    int idle = 0; /* the first to finish keeps it; the others just return theirs */
+    if (atomic_compare_exchange_strong(&m->range_state, &idle, 1)) {
+        m->range_c[0] = *lo;
+        m->range_c[1] = *hi;
+        atomic_store_explicit(&m->range_state, 2, memory_order_release);
+    }
+}
+
+void
 vol_index_to_ras(const Vol *v, const double ijk[3], double ras[3])
 {
     mat4_apply(ras, &v->ijk_to_ras, ijk);

@@ -62,6 +62,8 @@ typedef struct Vol {
     double slope, inter;     /* value = raw * slope + inter */
     void *data;              /* owned: dim product samples of `type` */
     _Atomic(float *) fview;  /* lazily made float values; may alias data */
+    atomic_int range_state;  /* vol_range_once: 0 not yet, 2 range_c holds it */
+    double range_c[2];
     int n_frames;            /* frames (4th dimension) in the file; 1 for 3-D */
     int frame;               /* which frame this volume holds */
     char format[64];         /* e.g. "NIfTI-1 (gzip)", "DICOM series (5 files)" */
@@ -114,6 +116,10 @@ const float *vol_values(Vol *v, Err *e);
 
 /* Range of the scaled values (NaN samples skipped; both NaN if none). */
 void vol_range(const Vol *v, double *lo, double *hi);
+/* The same, computed on the first call and kept: for a volume whose samples
+ * no longer change (one that was read or made and handed on).  Renderers ask
+ * for it per frame; a full pass each time is too slow. */
+void vol_range_once(const Vol *v, double *lo, double *hi);
 
 /* Patient position (RAS mm) of a voxel index (fractional indices allowed). */
 void vol_index_to_ras(const Vol *v, const double ijk[3], double ras[3]);

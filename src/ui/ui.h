@@ -62,6 +62,7 @@ typedef struct UiWin {
     double cuts[8][6];       /* cut-away blocks: voxel index ranges lo, hi */
     int n_cuts;
     void *plan;              /* owned RehearsePlan when the window is a rehearsal */
+    void *rargs;             /* owned OpArgs: the render or rehearse operation it shows */
     int step, n_steps;       /* the rehearsal's current step (1..n_steps) */
 } UiWin;
 

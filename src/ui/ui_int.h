@@ -34,6 +34,22 @@ bool ui_op_generic(Ui *ui, const Op *op, const UiArgs *args);
 void ui_op_submit(Ui *ui, OpArgs *args);
 /* A finished UI_JOB_OP job: its result to a window or the status line. */
 void ui_op_collect(Ui *ui, Job *j);
+/* Fills a's fields that come from the crosshair or the points placed (OpPick)
+ * and that no form gave; w NULL: the focused window. */
+int ui_fill_picks(Ui *ui, UiWin *w, OpArgs *a, Err *e);
+/* ui_vren.c: render and rehearsal windows; a finished UI_JOB_VREN job. */
+void ui_op_render(Ui *ui, UiWin *w, const UiArgs *a, bool relative);
+void ui_op_render_cut(Ui *ui, UiWin *w, const UiArgs *a);
+void ui_op_rehearse(Ui *ui, UiWin *w, const UiArgs *a, bool step_only);
+void ui_vren_job_done(Ui *ui, Job *j);
+/* A plot window of n points (n + 1 x edges for steps and bars), copied. */
+void ui_plot_window(Ui *ui, const char *title, const double *x, const double *y, int n,
+                    int style, const char *xl, const char *yl);
+/* Runs a `:` line: any command line of the table, on the focused window's
+ * image or volume where it names no input; journalled like a menu operation. */
+void ui_command_run(Ui *ui, const char *line);
+/* ui_prompt.c: reads the `:` line at the bottom of the screen and runs it. */
+void ui_command_prompt(Ui *ui);
 /* Worker threads for a job: the cores of this machine. */
 int ui_threads(void);
 void ui_say(Ui *ui, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
@@ -67,6 +83,8 @@ void ui_view_draw(Ui *ui, UiWin *w);
 bool ui_view_cross_px(Ui *ui, const UiWin *w, int *x, int *y);
 
 /* ui_main.c */
+/* A help window with the keys in force for the focused window. */
+void ui_help_open(Ui *ui);
 void ui_cross_move(Ui *ui, UiWin *w, int dx, int dy, int dslice);
 int ui_open(Ui *ui, const char *path);
 void ui_dirty_all(Ui *ui);

@@ -24,20 +24,82 @@
 #endif
 
 /* Keys that work whatever the script binds (it may rebind them first). */
-static const char *const ui_help_lines[] = {
-    "anamica - F10 opens the menus; every key of a menu item is shown there",
-    "",
-    "  arrows        move the crosshair / cursor in the focused window",
-    "  PgUp PgDn     next / previous slice in the focused view",
-    "  Enter         place a point (profiles, regions); Backspace removes it",
-    "  Tab           focus the next window",
-    "  w W  l L      narrower / wider window, lower / higher level",
-    "  s             stow the focused window in the tray; 1..9 brings one back",
-    "  x             close the focused window",
-    "  S             save the focused window as PNG (current folder)",
-    "  F9            job list; in it x cancels the newest running job",
-    "  r             redraw;  ? F1  this help;  q  quit",
+/* The keys the viewer answers itself when the script leaves them unbound
+ * (ui_key's switch); the help lists those not bound otherwise. */
+static const struct {
+    int ch;
+    const char *name, *what;
+} ui_builtin_keys[] = {
+    { KEY_LEFT, "arrows", "move the crosshair / cursor in the focused window" },
+    { KEY_NPAGE, "pgup pgdn", "previous / next slice in the focused view" },
+    { '\t', "tab", "focus the next window" },
+    { 'w', "w W l L", "narrower / wider window, lower / higher level" },
+    { 's', "s", "stow the focused window in the tray; 1..9 brings one back" },
+    { 'x', "x", "close the focused window" },
+    { 'S', "S", "save the focused window as PNG (current folder)" },
+    { '?', "? f1", "this help" },
+    { KEY_F(10), "f10", "the menus" },
+    { 'q', "q", "quit" },
 };
+
+static bool ui_bound(const Ui *ui, MenuContext ctx, KeyCode k);
+
+/* The help of context ctx, made from the bindings in force: the script's keys
+ * of ctx, then its global keys and menu accelerators, then the built-in keys
+ * the script leaves free.  Returns the line count. */
+static int
+ui_help_text(const Ui *ui, MenuContext ctx, char (*l)[120], int max)
+{
+    const Menu *m = ui->menu;
+    int n = 0;
+    snprintf(l[n++], sizeof l[0], "keys of %s windows (the menu script's bindings):",
+             menu_context_name(ctx));
+    for (int pass = 0; pass < 3 && n < max; pass++) {
+        if (pass == 1 && n < max) {
+            snprintf(l[n++], sizeof l[0], "everywhere:");
+        }
+        int count = pass == 2 ? m->n_entries : m->n_binds;
+        for (int i = 0; i < count && n < max; i++) {
+            KeyCode k;
+            int op;
+            const MenuArg *args;
+            int n_args;
+            if (pass < 2) {
+                const MenuBind *b = &m->binds[i];
+                MenuContext want = pass == 0 ? ctx : MENU_CTX_GLOBAL;
+                if (b->ctx != want || (pass == 1 && ui_bound(ui, ctx, b->key))) {
+                    continue; /* the context's own binding of the key wins */
+                }
+                k = b->key, op = b->op, args = b->args, n_args = b->n_args;
+            } else {
+                const MenuEntry *en = &m->entries[i];
+                if (en->kind != MENU_ITEM || en->accel == KEYC_NONE) {
+                    continue;
+                }
+                k = en->accel, op = en->op, args = en->args, n_args = en->n_args;
+            }
+            char kn[KEY_NAME_MAX], av[64] = "";
+            key_to_name(k, kn, sizeof kn);
+            size_t al = 0;
+            for (int a = 0; a < n_args && al + 20 < sizeof av; a++) {
+                al += (size_t)snprintf(av + al, sizeof av - al, " %s=%s", args[a].name,
+                                       args[a].value);
+            }
+            snprintf(l[n++], sizeof l[0], "  %-10s %s%s: %s", kn, optable_ops[op].name, av,
+                     optable_ops[op].help);
+        }
+    }
+    if (n < max) {
+        snprintf(l[n++], sizeof l[0], "built in:");
+    }
+    for (size_t i = 0; i < sizeof ui_builtin_keys / sizeof ui_builtin_keys[0] && n < max; i++) {
+        if (!ui_bound(ui, ctx, ui_key_from_curses(ui_builtin_keys[i].ch))) {
+            snprintf(l[n++], sizeof l[0], "  %-10s %s", ui_builtin_keys[i].name,
+                     ui_builtin_keys[i].what);
+        }
+    }
+    return n;
+}
 
 void
 ui_log(const char *fmt, ...)
@@ -249,9 +311,10 @@ ui_draw_frame(Ui *ui)
         mvaddnstr(w->y, w->x + 2, t, w->w - 4);
         attroff(A_BOLD);
         if (w->kind == UIW_HELP) {
-            int n = (int)(sizeof ui_help_lines / sizeof ui_help_lines[0]);
+            char l[64][120];
+            int n = ui_help_text(ui, (MenuContext)w->axis, l, 64);
             for (int k = 0; k < n && k < w->h - 2; k++) {
-                mvaddnstr(w->y + 1 + k, w->x + 1, ui_help_lines[k], w->w - 2);
+                mvaddnstr(w->y + 1 + k, w->x + 1, l[k], w->w - 2);
             }
         }
         /* the content area is left alone: images go there after doupdate */
@@ -314,6 +377,37 @@ ui_context(const Ui *ui)
     case UIW_SURFACE: return MENU_CTX_SURFACE;
     case UIW_RENDER: return MENU_CTX_RENDER;
     default: return MENU_CTX_GLOBAL;
+    }
+}
+
+/* Whether the script binds k in ctx, globally or as an accelerator. */
+static bool
+ui_bound(const Ui *ui, MenuContext ctx, KeyCode k)
+{
+    const Menu *m = ui->menu;
+    for (int i = 0; i < m->n_binds; i++) {
+        if ((m->binds[i].ctx == ctx || m->binds[i].ctx == MENU_CTX_GLOBAL)
+            && m->binds[i].key == k) {
+            return true;
+        }
+    }
+    for (int i = 0; i < m->n_entries; i++) {
+        if (m->entries[i].kind == MENU_ITEM && m->entries[i].accel == k) {
+            return true;
+        }
+    }
+    return false;
+}
+
+void
+ui_help_open(Ui *ui)
+{
+    MenuContext ctx = ui_context(ui);
+    char t[48];
+    snprintf(t, sizeof t, "help: %s keys", menu_context_name(ctx));
+    UiWin *w = ui_win_add(ui, UIW_HELP, t);
+    if (w) {
+        w->axis = (int)ctx; /* the keys of the window that was focused */
     }
 }
 
@@ -503,7 +597,7 @@ ui_key(Ui *ui, int ch)
         }
         break;
     case '?': case KEY_F(1):
-        ui_win_add(ui, UIW_HELP, "help");
+        ui_help_open(ui);
         break;
     case KEY_F(10): {
         UiArgs a;

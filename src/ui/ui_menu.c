@@ -262,10 +262,6 @@ ui_form(Ui *ui, const MenuForm *f, UiArgs *args)
             snprintf(val[i], sizeof val[i], "%d,%d", cx, cy);
         } else if (fl->kind == MENU_FIELD_POINT && !v[0] && w && w->kind == UIW_IMAGE) {
             snprintf(val[i], sizeof val[i], "%d,%d", w->cx, w->cy);
-        } else if (fl->kind == MENU_FIELD_ROI && !v[0] && ui->n_picks >= 2) {
-            int m = ui->n_picks;
-            snprintf(val[i], sizeof val[i], "%g,%g,%g,%g", ui->picks[m - 2][0], ui->picks[m - 2][1],
-                     ui->picks[m - 1][0], ui->picks[m - 1][1]);
         } else {
             snprintf(val[i], sizeof val[i], "%s", v);
         }
@@ -276,6 +272,8 @@ ui_form(Ui *ui, const MenuForm *f, UiArgs *args)
     int cur = 0, h = n + 6, w = 72;
     w = w > COLS ? COLS : w;
     bool ok = false;
+    char bad[ERR_MSG_MAX] = ""; /* a value the table refuses, shown in the form */
+    const Op *op = op_find(optable_ops[f->op].name);
     for (;;) {
         WINDOW *win = newwin(h, w, (LINES - h) / 2, (COLS - w) / 2);
         if (!win) {
@@ -312,7 +310,12 @@ ui_form(Ui *ui, const MenuForm *f, UiArgs *args)
             }
         }
         const MenuField *cf = n > 0 ? &f->fields[cur] : NULL;
-        mvwprintw(win, n + 2, 2, "%-*.*s", w - 4, w - 4, cf && cf->help ? cf->help : "");
+        if (bad[0]) {
+            wattron(win, A_BOLD);
+        }
+        mvwprintw(win, n + 2, 2, "%-*.*s", w - 4, w - 4,
+                  bad[0] ? bad : cf && cf->help ? cf->help : "");
+        wattroff(win, A_BOLD);
         mvwprintw(win, n + 4, 2, "[ Enter: OK ]  [ Esc: cancel ]   up/down: field, left/right: "
                   "change");
         redrawwin(win);
@@ -325,9 +328,25 @@ ui_form(Ui *ui, const MenuForm *f, UiArgs *args)
             break;
         }
         if (kc == KEYC_ENTER) {
-            ok = true;
-            break;
+            /* every value checked against its field: an error stays in the form */
+            bad[0] = '\0';
+            for (int i = 0; op && i < n && !bad[0]; i++) {
+                Err e;
+                for (int k = 0; k < op->n_fields; k++) {
+                    if (strcmp(op->fields[k].name, f->fields[i].name) == 0 && val[i][0]
+                        && op_field_check(&op->fields[k], val[i], &e)) {
+                        snprintf(bad, sizeof bad, "%s", e.msg);
+                        cur = i;
+                    }
+                }
+            }
+            if (!bad[0]) {
+                ok = true;
+                break;
+            }
+            continue;
         }
+        bad[0] = '\0';
         if (!cf) {
             continue;
         }

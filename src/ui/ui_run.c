@@ -3,11 +3,13 @@
  * from the focused window; its computation as a job (the same run function
  * as the command line); its result to a window by the result's kind; its
  * journal line from op_format, so that every line replays. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "../alg/oslice.h"
 #include "../alg/pctl.h"
+#include "../io/meshio.h"
 #include "../io/vio.h"
 #include "../show/plot.h"
 #include "ui_int.h"
@@ -17,12 +19,14 @@ typedef struct UiOpJob {
     OpIn in;
     Img *img;           /* owned input image */
     Vol *vol;           /* a reference of its own */
+    int num;            /* the result's number (windows are numbered) */
     char title[80];
 } UiOpJob;
 
 typedef struct UiOpResult {
     OpResult res;
     const Op *op;
+    int num;
     char title[80], source[160];
 } UiOpResult;
 
@@ -66,6 +70,7 @@ op_job_run(void **out, void *ctx, Progress *pg, Err *e)
         return rc;
     }
     r->op = j->args.op;
+    r->num = j->num;
     snprintf(r->title, sizeof r->title, "%s", j->title);
     const char *o = op_str(&j->args, "output");
     snprintf(r->source, sizeof r->source, "%s", o ? o : "");
@@ -93,9 +98,12 @@ cross_ras(Ui *ui, double ras[3])
 
 /* Fills the fields the viewer takes from its crosshair and the points placed,
  * unless a form or preset gave them.  ERR_USAGE saying what to place first. */
-static int
-fill_picks(Ui *ui, UiWin *w, OpArgs *a, Err *e)
+int
+ui_fill_picks(Ui *ui, UiWin *w, OpArgs *a, Err *e)
 {
+    if (!w) {
+        w = (ui->focus >= 0 && ui->focus < ui->n_wins) ? ui->wins[ui->focus] : NULL;
+    }
     for (int i = 0; i < a->n; i++) {
         const OpField *f = a->f[i];
         if (f->pick == OPP_NONE || a->val[i].set) {
@@ -130,13 +138,48 @@ fill_picks(Ui *ui, UiWin *w, OpArgs *a, Err *e)
                 fmt_pt(buf, sizeof buf, p, 3);
             }
             break;
-        case OPP_PICKS_PX:
-            for (int p = 0; p < ui->n_picks && k + 64 < sizeof buf; p++) {
-                k += (size_t)snprintf(buf + k, sizeof buf - k, "%s%.10g,%.10g", p ? ";" : "",
+        case OPP_PICKS_PX: {
+            /* the k-th of c point (or region) fields takes its share of the last
+             * points placed: profile --from the one before the last, --to the
+             * last; compare --roi1 the two before --roi2's */
+            int c = 0, kth = 0;
+            for (int q = 0; q < a->n; q++) {
+                if (a->f[q]->pick == OPP_PICKS_PX && a->f[q]->kind == f->kind) {
+                    kth = q == i ? c : kth;
+                    c++;
+                }
+            }
+            const char *shape = f->kind == OPF_ROI && op_has(a, "shape") ? op_str(a, "shape")
+                              : "rect";
+            bool all = f->kind == OPF_POINTS
+                    || (f->kind == OPF_ROI && strcmp(shape, "rect") && strcmp(shape, "circle"));
+            int per = f->kind == OPF_POINT ? 1 : 2;
+            need = all ? (f->kind == OPF_ROI ? 3 : 2) : per * c;
+            if (ui->n_picks < need) {
+                break;
+            }
+            int p0 = all ? 0 : ui->n_picks - per * (c - kth), p1 = all ? ui->n_picks : p0 + per;
+            if (f->kind == OPF_ROI) {
+                k += (size_t)snprintf(buf, sizeof buf, "%s:", shape);
+            }
+            const double *q0 = ui->picks[p0], *q1 = ui->picks[p1 - 1];
+            if (f->kind == OPF_ROI && !strcmp(shape, "rect")) {
+                snprintf(buf + k, sizeof buf - k, "%.10g,%.10g,%.10g,%.10g", fmin(q0[0], q1[0]),
+                         fmin(q0[1], q1[1]), fmax(q0[0], q1[0]), fmax(q0[1], q1[1]));
+                break;
+            }
+            if (f->kind == OPF_ROI && !strcmp(shape, "circle")) {
+                snprintf(buf + k, sizeof buf - k, "%.10g,%.10g,%.10g", q0[0], q0[1],
+                         hypot(q1[0] - q0[0], q1[1] - q0[1]));
+                break;
+            }
+            const char *sep = f->kind == OPF_ROI ? "," : ";";
+            for (int p = p0; p < p1 && k + 64 < sizeof buf; p++) {
+                k += (size_t)snprintf(buf + k, sizeof buf - k, "%s%.10g,%.10g", p > p0 ? sep : "",
                                       ui->picks[p][0], ui->picks[p][1]);
             }
-            need = f->kind == OPF_POINT ? 1 : 2;
             break;
+        }
         case OPP_PICKS_RAS:
             for (int p = 0; p < ui->n_picks && k + 96 < sizeof buf; p++) {
                 if (!ui->picks_has_ras[p]) {
@@ -194,6 +237,17 @@ take_input(Ui *ui, UiWin *w, UiOpJob *j, Err *e)
         }
         j->vol = vol_ref(ui->vol);
         j->in.vol = j->vol;
+        /* points placed on a slice (section_curve, area): which slice */
+        if (w && w->kind == UIW_SLICE && op_args_find(a, "axis") >= 0 && !op_given(a, "axis")) {
+            char idx[32];
+            snprintf(idx, sizeof idx, "%ld",
+                     ui->cross[oslice_voxel_axis(ui->vol, (OsliceAxis)w->axis)]);
+            int rc = op_args_set(a, "axis", oslice_axis_name((OsliceAxis)w->axis), e);
+            rc = rc ? rc : op_args_find(a, "index") >= 0 ? op_args_set(a, "index", idx, e) : 0;
+            if (rc) {
+                return rc;
+            }
+        }
         return a->n_pos == 0 ? op_args_pos(a, ui->path, e) : ERR_OK;
     }
     if (op->in != OPI_IMAGE && op->in != OPI_IMAGES) {
@@ -233,6 +287,53 @@ take_input(Ui *ui, UiWin *w, UiOpJob *j, Err *e)
     return a->n_pos == 0 ? op_args_pos(a, src, e) : ERR_OK;
 }
 
+/* An image of a named file: the file's slice the line's --axis/--index ask for. */
+static int
+load_img(const OpArgs *a, const char *path, Img **out, Err *e)
+{
+    Vol *v;
+    int rc = vio_read(&v, path, NULL, e);
+    if (rc) {
+        return rc;
+    }
+    OsliceAxis ax = op_has(a, "axis") ? oslice_axis_from_name(op_str(a, "axis")) : OSLICE_AXIAL;
+    long idx = op_has(a, "index") ? op_int(a, "index") : oslice_count(v, ax) / 2;
+    rc = oslice_extract(out, v, ax, idx, op_flag(a, "neurological") ? OSLICE_NEUROLOGICAL
+                                                                    : OSLICE_RADIOLOGICAL, e);
+    vol_unref(v);
+    return rc;
+}
+
+/* The input files a `:` line names itself (the first NAME=FILE for calc). */
+static int
+load_named(UiOpJob *j, Err *e)
+{
+    const OpArgs *a = &j->args;
+    if (a->op->in == OPI_VOLUME) {
+        int rc = vio_read(&j->vol, a->pos[0], NULL, e);
+        j->in.vol = j->vol;
+        return rc;
+    }
+    if (a->op->in == OPI_IMAGE) {
+        int rc = load_img(a, a->pos[0], &j->img, e);
+        j->in.img = j->img;
+        return rc;
+    }
+    for (int i = 0; a->op->in == OPI_IMAGES && i < a->n_pos; i++) {
+        const char *eq = strchr(a->pos[i], '=');
+        if (eq && eq > a->pos[i] && !strchr(a->pos[i], ' ') && !j->img) {
+            int rc = load_img(a, eq + 1, &j->img, e);
+            if (rc) {
+                return rc;
+            }
+            j->in.imgs[0] = j->img;
+            j->in.names[0] = a->pos[i];
+            j->in.n_imgs = 1;
+        }
+    }
+    return ERR_OK;
+}
+
 void
 ui_op_submit(Ui *ui, OpArgs *args)
 {
@@ -249,9 +350,12 @@ ui_op_submit(Ui *ui, OpArgs *args)
     j->args = *args; /* taken over */
     memset(args, 0, sizeof *args);
     j->in.threads = ui_threads();
-    int rc = fill_picks(ui, w, &j->args, &e);
-    if (!rc && j->args.n_pos < op->min_pos) {
+    int rc = ui_fill_picks(ui, w, &j->args, &e);
+    bool named = op->in == OPI_IMAGES ? j->args.n_pos >= 2 : j->args.n_pos >= op->min_pos;
+    if (!rc && !named) {
         rc = take_input(ui, w, j, &e);
+    } else if (!rc && op->in != OPI_NONE) {
+        rc = load_named(j, &e);
     }
     /* an image or volume result is written under this name when the journal
      * is replayed, and later lines read it from there */
@@ -272,7 +376,8 @@ ui_op_submit(Ui *ui, OpArgs *args)
     char *line = op_format(&j->args, &e);
     const char *detail = op->fields && op->fields[0].kind == OPF_CHOICE
                        ? op_str(&j->args, op->fields[0].name) : NULL;
-    snprintf(j->title, sizeof j->title, "%d %s%s%s%s%.30s", ++ui->n_results, op->name,
+    j->num = ++ui->n_results;
+    snprintf(j->title, sizeof j->title, "%d %s%s%s%s%.30s", j->num, op->name,
              detail ? " " : "", detail ? detail : "", w ? " of " : "", w ? w->title : "");
     Job *job = job_new(j->title, op_job_run, j, op_job_free, op_result_free_ui, &e);
     if (!job) { /* job_new has freed j */
@@ -319,17 +424,30 @@ ui_op_generic(Ui *ui, const Op *op, const UiArgs *args)
 static void
 show_measures(Ui *ui, const UiOpResult *r)
 {
-    size_t k = 0;
-    k += (size_t)snprintf(ui->status, sizeof ui->status, "%s:", r->op->name);
+    char name[80];
+    size_t k = (size_t)snprintf(ui->status, sizeof ui->status, "%s:",
+                                op_cli_name(r->op, name, sizeof name));
     if (r->res.text && r->res.text[0]) {
-        k += (size_t)snprintf(ui->status + k, sizeof ui->status - k, " %s", r->res.text);
+        k += (size_t)snprintf(ui->status + k, sizeof ui->status - k, " %.200s", r->res.text);
     }
     for (int i = 0; i < r->res.n_m && k < sizeof ui->status; i++) {
-        k += (size_t)snprintf(ui->status + k, sizeof ui->status - k, " %s %.6g%s%s",
-                              r->res.m[i].name, r->res.m[i].value, r->res.m[i].unit ? " " : "",
-                              r->res.m[i].unit ? r->res.m[i].unit : "");
+        const OpMeasure *m = &r->res.m[i];
+        /* "distance_mm" with unit mm reads "distance 10.00 mm" */
+        size_t nl = strlen(m->name), ul = m->unit ? strlen(m->unit) : 0;
+        int keep = (int)nl;
+        if (ul && nl > ul + 1 && strcmp(m->name + nl - ul, m->unit) == 0
+            && m->name[nl - ul - 1] == '_') {
+            keep = (int)(nl - ul - 1);
+        }
+        k += (size_t)snprintf(ui->status + k, sizeof ui->status - k, "%s %.*s %.2f%s%s",
+                              i ? "," : "", keep, m->name, m->value, m->unit ? " " : "",
+                              m->unit ? m->unit : "");
+    }
+    if (k >= sizeof ui->status) {
+        ui->status[sizeof ui->status - 1] = '\0';
     }
 }
+
 
 void
 ui_op_collect(Ui *ui, Job *j)
@@ -342,7 +460,11 @@ ui_op_collect(Ui *ui, Job *j)
     OpResult *res = &r->res;
     const char *title = res->title[0] ? res->title : r->title;
     char t[80];
-    snprintf(t, sizeof t, "%s", r->title);
+    if (res->title[0]) {
+        snprintf(t, sizeof t, "%d %.60s", r->num, res->title);
+    } else {
+        snprintf(t, sizeof t, "%s", r->title);
+    }
     if (res->kind == OPR_IMAGE && res->img) {
         UiWin *w = ui_win_add(ui, UIW_IMAGE, t);
         if (w) {
@@ -372,6 +494,23 @@ ui_op_collect(Ui *ui, Job *j)
             snprintf(w->plot_ylabel, sizeof w->plot_ylabel, "%s", res->ylabel);
         }
         show_measures(ui, r);
+    } else if (res->kind == OPR_MESH && r->source[0]) {
+        if (meshio_write(r->source, &res->mesh, &e)) {
+            ui_say(ui, "%s", e.msg);
+        } else {
+            ui_say(ui, "%s: %zu triangles written to %s", job_name(j), res->mesh.n_tri,
+                   r->source);
+        }
+    } else if (res->kind == OPR_MESH) {
+        UiWin *w = ui_win_add(ui, UIW_SURFACE, t);
+        Mesh *m = w ? malloc(sizeof *m) : NULL;
+        if (m) {
+            *m = res->mesh; /* the window takes the mesh over */
+            mesh_init(&res->mesh);
+            w->mesh = m;
+            w->zoom = 1;
+        }
+        show_measures(ui, r);
     } else if (res->kind == OPR_VOLUME && res->vol && r->source[0]) {
         if (vio_write(r->source, res->vol, &e)) {
             ui_say(ui, "%s", e.msg);
@@ -393,4 +532,107 @@ ui_op_collect(Ui *ui, Job *j)
         show_measures(ui, r);
     }
     op_result_free_ui(r);
+}
+
+/* ---- the `:` prompt ---- */
+
+/* Splits line into words as sh would for plain words and quotes ('..', "..",
+ * backslash); returns the count, or -1 for an open quote or too many words. */
+static int
+split_words(char *line, char **argv, int max)
+{
+    int n = 0;
+    char *r = line, *w = line;
+    while (*r) {
+        while (*r == ' ' || *r == '\t') {
+            r++;
+        }
+        if (!*r) {
+            break;
+        }
+        if (n >= max) {
+            return -1;
+        }
+        argv[n++] = w;
+        char q = 0;
+        while (*r && (q || (*r != ' ' && *r != '\t'))) {
+            if (q && *r == q) {
+                q = 0;
+                r++;
+            } else if (!q && (*r == '\'' || *r == '"')) {
+                q = *r++;
+            } else if (*r == '\\' && q != '\'' && r[1]) {
+                *w++ = r[1];
+                r += 2;
+            } else {
+                *w++ = *r++;
+            }
+        }
+        if (q) {
+            return -1;
+        }
+        if (*r) {
+            r++;
+        }
+        *w++ = '\0';
+    }
+    return n;
+}
+
+void
+ui_command_run(Ui *ui, const char *text)
+{
+    char line[4096];
+    char *argv[OP_MAX_POS + 64];
+    snprintf(line, sizeof line, "%s", text);
+    int argc = split_words(line, argv, (int)(sizeof argv / sizeof argv[0]));
+    int first = argc > 0 && strcmp(argv[0], "anamica") == 0 ? 1 : 0;
+    if (argc < 0) {
+        ui_say(ui, ": an open quote, or too many words");
+        return;
+    }
+    if (argc <= first) {
+        return;
+    }
+    int used;
+    const Op *op = op_find_argv(argc - first, argv + first, &used);
+    if (!op || !op->run || (op->flags & OP_NOUI)) {
+        ui_say(ui, ":%s is not a command the viewer runs (anamica ops lists them)",
+               argv[first]);
+        return;
+    }
+    Err e;
+    err_clear(&e);
+    OpArgs a;
+    bool help;
+    /* parsed as the command line parses it, inputs optional: the focused window's */
+    int rc = op_parse_opts(&a, op, argc - first - used + 1, argv + first + used - 1, &help, &e);
+    if (rc) {
+        ui_say(ui, "%s: %s", op->name, e.msg);
+        op_args_free(&a);
+        return;
+    }
+    if (help) {
+        char *buf = NULL;
+        size_t len = 0;
+        FILE *fp = open_memstream(&buf, &len);
+        if (fp) {
+            op_help(fp, op);
+            fclose(fp);
+            const char *lines[80];
+            int n = 0;
+            for (char *p = buf; p && *p && n < 80; n++) {
+                lines[n] = p;
+                p = strchr(p, '\n');
+                if (p) {
+                    *p++ = '\0';
+                }
+            }
+            ui_popup(ui, op->name, lines, n);
+        }
+        free(buf);
+        op_args_free(&a);
+        return;
+    }
+    ui_op_submit(ui, &a);
 }

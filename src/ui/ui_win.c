@@ -8,6 +8,7 @@
 #include "../core/alloc.h"
 #include "../core/mesh.h"
 #include "../job/sched.h"
+#include "../ops/op.h"
 #include "ui.h"
 
 UiWin *
@@ -47,6 +48,10 @@ ui_win_close(Ui *ui, int idx)
     free(ui->wins[idx]->plot_y);
     free(ui->wins[idx]->plot_y2);
     free(ui->wins[idx]->plan);
+    if (ui->wins[idx]->rargs) {
+        op_args_free(ui->wins[idx]->rargs);
+        free(ui->wins[idx]->rargs);
+    }
     if (ui->wins[idx]->mesh) {
         mesh_done(ui->wins[idx]->mesh);
         free(ui->wins[idx]->mesh);
