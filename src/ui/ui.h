@@ -81,6 +81,7 @@ typedef struct Ui {
     bool quit, relayout, full_redraw;
     char status[ERR_MSG_MAX + 64];
     const char *journal;     /* file the session's command lines go to, or NULL */
+    const char *results;     /* UiOpts.results */
     void *journal_fp;        /* FILE *, opened for appending */
     struct Menu *menu;       /* owned: the menu script */
     struct Sched *sched;     /* owned: the job scheduler */
@@ -103,6 +104,7 @@ typedef struct UiOpts {
     UiGfx gfx;               /* UI_GFX_COUNT = probe */
     const char *journal;
     const char *keymap;      /* "anamica" (default) or "vi", or a path to a .menu file */
+    const char *results;     /* folder keeping what journalled operations showed, or NULL */
 } UiOpts;
 
 /* Runs the TUI until the user quits; returns an exit status. */

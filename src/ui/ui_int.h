@@ -50,6 +50,9 @@ void ui_plot_window(Ui *ui, const char *title, const double *x, const double *y,
 void ui_command_run(Ui *ui, const char *line);
 /* ui_prompt.c: reads the `:` line at the bottom of the screen and runs it. */
 void ui_command_prompt(Ui *ui);
+/* --results: keeps what a journalled operation showed (an image under the
+ * name its line writes, numbers in measures.txt after the line). */
+void ui_keep_result(Ui *ui, const char *line, const char *name, const OpResult *res);
 /* Worker threads for a job: the cores of this machine. */
 int ui_threads(void);
 void ui_say(Ui *ui, const char *fmt, ...) __attribute__((format(printf, 2, 3)));

@@ -717,6 +717,7 @@ ui_run(const UiOpts *o)
         return 1;
     }
     ui->journal = o->journal;
+    ui->results = o->results;
     ui->jobs_win = -1;
     if (ui_menu_load(ui, o->keymap)) {
         free(ui);

@@ -12,6 +12,7 @@
 #include "../io/meshio.h"
 #include "../io/vio.h"
 #include "../show/plot.h"
+#include "../cli/cli.h"
 #include "ui_int.h"
 
 typedef struct UiOpJob {
@@ -20,6 +21,7 @@ typedef struct UiOpJob {
     Img *img;           /* owned input image */
     Vol *vol;           /* a reference of its own */
     int num;            /* the result's number (windows are numbered) */
+    char *line;         /* its journal line (owned) */
     char title[80];
 } UiOpJob;
 
@@ -27,6 +29,7 @@ typedef struct UiOpResult {
     OpResult res;
     const Op *op;
     int num;
+    char *line;         /* the journal line (owned) */
     char title[80], source[160];
 } UiOpResult;
 
@@ -36,6 +39,7 @@ op_job_free(void *p)
     UiOpJob *j = p;
     if (j) {
         op_args_free(&j->args);
+        free(j->line);
         img_free(j->img);
         vol_unref(j->vol);
         free(j);
@@ -48,6 +52,7 @@ op_result_free_ui(void *p)
     UiOpResult *r = p;
     if (r) {
         op_result_free(&r->res);
+        free(r->line);
         free(r);
     }
 }
@@ -71,6 +76,8 @@ op_job_run(void **out, void *ctx, Progress *pg, Err *e)
     }
     r->op = j->args.op;
     r->num = j->num;
+    r->line = j->line;
+    j->line = NULL;
     snprintf(r->title, sizeof r->title, "%s", j->title);
     const char *o = op_str(&j->args, "output");
     snprintf(r->source, sizeof r->source, "%s", o ? o : "");
@@ -365,6 +372,11 @@ ui_op_submit(Ui *ui, OpArgs *args)
         snprintf(o, sizeof o, "result%d.mha", ui->n_results + 1);
         rc = op_args_set(&j->args, "output", o, &e);
     }
+    /* numbers are journalled as JSON: a replay prints them to compare */
+    if (!rc && (op->res == OPR_MEASURES || op->res == OPR_PLOT || op->res == OPR_TEXT)
+        && op_args_find(&j->args, "json") >= 0) {
+        rc = op_args_set(&j->args, "json", "yes", &e);
+    }
     if (!rc) {
         rc = op_args_complete(&j->args, &e);
     }
@@ -379,6 +391,7 @@ ui_op_submit(Ui *ui, OpArgs *args)
     j->num = ++ui->n_results;
     snprintf(j->title, sizeof j->title, "%d %s%s%s%s%.30s", j->num, op->name,
              detail ? " " : "", detail ? detail : "", w ? " of " : "", w ? w->title : "");
+    j->line = line ? strdup(line) : NULL; /* the result takes it to --results */
     Job *job = job_new(j->title, op_job_run, j, op_job_free, op_result_free_ui, &e);
     if (!job) { /* job_new has freed j */
         ui_say(ui, "%s", e.msg);
@@ -450,6 +463,37 @@ show_measures(Ui *ui, const UiOpResult *r)
 
 
 void
+ui_keep_result(Ui *ui, const char *line, const char *name, const OpResult *res)
+{
+    if (!ui->results || !line) {
+        return;
+    }
+    Err e;
+    char path[2048];
+    if (res->kind == OPR_IMAGE && res->img && name && name[0]) {
+        snprintf(path, sizeof path, "%s/%s", ui->results, name);
+        if (cli_img_write(path, res->img, res->window[0], res->window[1], true) != CLI_OK) {
+            ui_say(ui, "--results: cannot write %s", path);
+        }
+        return;
+    }
+    /* numbers: the journal line, then name=value pairs, one line per result */
+    snprintf(path, sizeof path, "%s/measures.txt", ui->results);
+    FILE *fp = fopen(path, "a");
+    if (!fp) {
+        ui_say(ui, "--results: cannot append to %s", path);
+        return;
+    }
+    fprintf(fp, "%s", line);
+    for (int i = 0; i < res->n_m; i++) {
+        fprintf(fp, "\t%s=%.17g", res->m[i].name, res->m[i].value);
+    }
+    fputc('\n', fp);
+    fclose(fp);
+    (void)e;
+}
+
+void
 ui_op_collect(Ui *ui, Job *j)
 {
     Err e;
@@ -458,6 +502,7 @@ ui_op_collect(Ui *ui, Job *j)
         return;
     }
     OpResult *res = &r->res;
+    ui_keep_result(ui, r->line, r->source, res);
     const char *title = res->title[0] ? res->title : r->title;
     char t[80];
     if (res->title[0]) {

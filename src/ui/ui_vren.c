@@ -257,6 +257,13 @@ journal_frame(Ui *ui, UiWin *w)
         char *line = op_format(&a, &e);
         if (line) {
             ui_journal(ui, "%s", line);
+            OpResult shown;
+            op_result_init(&shown);
+            shown.kind = OPR_IMAGE;
+            shown.img = w->img; /* lent */
+            shown.window[0] = w->lo;
+            shown.window[1] = w->hi;
+            ui_keep_result(ui, line, o, &shown);
             free(line);
         }
     }
