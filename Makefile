@@ -53,7 +53,7 @@ BIN  = $(BUILD)/anamica
 TBIN = $(BUILD)/tests/run
 LIBA = $(BUILD)/libanamica.a
 
-.PHONY: FORCE all run check sanitize bench install clean deps deps-test check-deps lint tests
+.PHONY: FORCE man all run check sanitize bench install clean deps deps-test check-deps lint tests
 all: $(BIN)
 
 $(BUILD)/%.o: %.c
@@ -150,7 +150,7 @@ check-deps:
 
 # Lines over 100 characters (printed as file:line): the C under src/ and tests/,
 # the test and CI scripts.  /dev/null: grep never reads stdin, -H names each file.
-LINT_SCRIPTS = $(wildcard tests/*.sh tests/*/*.sh tests/*/*.py .ci/*)
+LINT_SCRIPTS = $(wildcard tests/*.sh tests/*/*.sh tests/*/*.py .ci/*) doc/man.py
 lint: check-deps
 	@! grep -rnP '\t' src tests --include=*.c --include=*.h || (echo "tabs found" && false)
 	@! grep -rnE ' +$$' src tests --include=*.c --include=*.h || (echo "trailing space" && false)
@@ -158,6 +158,10 @@ lint: check-deps
 	     LC_ALL=C.UTF-8 grep -HnE '^.{101}' /dev/null $(LINT_SCRIPTS); } | cut -d: -f1,2 | grep . \
 	    || (echo "lines over 100 characters" && false)
 	@echo "lint: ok"
+
+# The man page's command sections from the table (tests/cli_man.sh checks them).
+man: $(BIN)
+	@python3 doc/man.py $(BIN) doc/anamica.1
 
 clean:
 	rm -rf build build-san

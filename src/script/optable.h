@@ -1,16 +1,13 @@
-/* optable.h - anamica's table of operations: the single source for menus,
- * dialog forms, key bindings, command-line options and help.
+/* optable.h - the operation table (src/ops/op.h) in the shape the menu
+ * scripts are checked against.
  *
- * Layer: script, over ops (src/ops/op.h is the one table; this gives it the
- * shape menu.c checks scripts against).  Each MenuOp (menu.h) is one thing a user can do: its name is
- * the CLI subcommand where one exists (filter, calc, slice, ...) and each
- * field's name is that command's option without "--", so a menu item, a form
- * and a command line say the same thing in the same words; UI-only
- * operations (quit, jobs, move, ...) have no CLI command.  The TUI hands this
- * table to menu_parse(); `anamica check_menu` checks scripts against it.
- *
- * To add an operation: append a MenuOp (fields with kind, range, default and
- * a one-line help).  Choices are "a|b|c"; flags are choices "no|yes".
+ * Layer: script, over ops.  Each MenuOp (menu.h) is one Op: its name, its
+ * summary and the fields a dialog form may show (command-line-only fields
+ * left out), with their kinds, ranges, steps, defaults and help copied from
+ * the Op, so a menu item, a form and a command line say the same thing in the
+ * same words.  The TUI hands this table to menu_parse(); `anamica check_menu`
+ * checks scripts against it.  Nothing is declared here: an operation is added
+ * in src/ops (doc/design.md).
  */
 #ifndef ANAMICA_OPTABLE_H
 #define ANAMICA_OPTABLE_H
