@@ -57,10 +57,8 @@ typedef struct CliInput {
     int n_paths;
 } CliInput;
 
-bool cli_input_opt(CliInput *in, char **argv, int argc, int *i);
 /* Loads the input(s); on error prints and returns non-zero (an exit status). */
 int cli_input_load(const CliInput *in, Vol **out);
-extern const char *const cli_input_help;
 
 /* A 2-D input: an image file (PNG, PGM, a one-slice DICOM or volume), or
  * a volume with --axis A --index N picking an orthogonal slice (default:
@@ -71,42 +69,12 @@ typedef struct CliImgIn {
     bool neurological;
 } CliImgIn;
 
-bool cli_img_opt(CliImgIn *in, char **argv, int argc, int *i);
 /* On error prints and returns the exit status. */
 int cli_img_load(const CliImgIn *in, Img **out);
-extern const char *const cli_img_help;
-
-/* Output options shared by the image commands: -o/--output OUT,
- * --window LO:HI, --repeat N, --json, --no-labels.  cli_out_opt returns 1
- * when argv[*i] was one of them (advancing *i past a value), 0 when not,
- * and CLI_USAGE's negation when -o has no value (the message is printed).
- * A command taking only some of them names those with cli_out_init_only;
- * the others are not recognised, so they stay unknown options to it. */
-enum {
-    CLI_OUT_FILE = 1u << 0,   /* -o/--output OUT */
-    CLI_OUT_WINDOW = 1u << 1, /* --window LO:HI */
-    CLI_OUT_REPEAT = 1u << 2, /* --repeat N */
-    CLI_OUT_JSON = 1u << 3,   /* --json */
-    CLI_OUT_LABELS = 1u << 4, /* --no-labels */
-    CLI_OUT_ALL = (1u << 5) - 1,
-};
-
-typedef struct CliOut {
-    const char *out, *window, *repeat; /* NULL: not given; repeat defaults to "1" */
-    bool json, labels;
-    unsigned accept; /* CLI_OUT_* bits: the options cli_out_opt recognises */
-} CliOut;
-
-/* Every output option accepted. */
-void cli_out_init(CliOut *o);
-/* Only the options in `accept` (CLI_OUT_* bits). */
-void cli_out_init_only(CliOut *o, unsigned accept);
-int cli_out_opt(CliOut *o, const char *cmd, char **argv, int argc, int *i);
 
 /* Numbers. */
 bool cli_parse_double(const char *s, double *out);
 bool cli_parse_long(const char *s, long *out);
-bool cli_parse_range(const char *s, double *lo, double *hi);    /* "LO:HI" */
 
 /* Writes an Img: .png (windowed grey/RGB), .six/.sixel or "-" (sixel),
  * a volume name (float values kept).  lo/hi window the display outputs. */

@@ -4,30 +4,7 @@
 #include "../alg/oslice.h"
 #include "cli.h"
 
-const char *const cli_img_help =
-    "IN is a 2-D image (PNG, PGM, a one-slice DICOM or volume), or a volume with\n"
-    "  --axis axial|coronal|sagittal  the slice to take (default axial)\n"
-    "  --index N                      voxel index along that axis (default: middle)\n"
-    "  --neurological                 patient's right on the right (default: left)\n";
 
-bool
-cli_img_opt(CliImgIn *in, char **argv, int argc, int *i)
-{
-    const char *v;
-    if (cli_opt(argv, argc, i, "--axis", &v)) {
-        in->axis = v ? v : "";
-        return true;
-    }
-    if (cli_opt(argv, argc, i, "--index", &v)) {
-        in->index = v ? v : "";
-        return true;
-    }
-    if (cli_flag(argv, i, "--neurological")) {
-        in->neurological = true;
-        return true;
-    }
-    return cli_input_opt(&in->in, argv, argc, i);
-}
 
 int
 cli_img_load(const CliImgIn *in, Img **out)

@@ -77,39 +77,7 @@ cli_flag(char **argv, int *i, const char *name)
     return strcmp(argv[*i], name) == 0;
 }
 
-const char *const cli_input_help =
-    "input options:\n"
-    "  --frame N              frame of a 4-D file (0-based, default 0)\n"
-    "  --raw NX,NY,NZ         headerless data with these dimensions, and:\n"
-    "    --type T             uint8 int8 int16 uint16 int32 uint32 float32 float64\n"
-    "    --endian little|big  byte order (default little)\n"
-    "    --spacing SX,SY,SZ   voxel size in mm (default 1,1,1)\n"
-    "    --skip BYTES         header bytes before the samples\n"
-    "  --slice-spacing MM     slice spacing of a stack of 2-D files (default 1)\n"
-    "  FILE may be NIfTI (.nii .nii.gz .hdr/.img), MetaImage (.mha .mhd), DICOM (a\n"
-    "  file, or a folder holding a series), PNG or PGM; several 2-D files or a\n"
-    "  folder of them make a volume.\n";
 
-bool
-cli_input_opt(CliInput *in, char **argv, int argc, int *i)
-{
-    const char *v;
-    struct {
-        const char *name;
-        const char **slot;
-    } opts[] = {
-        { "--frame", &in->frame }, { "--raw", &in->raw }, { "--type", &in->type },
-        { "--endian", &in->endian }, { "--spacing", &in->spacing }, { "--skip", &in->skip },
-        { "--slice-spacing", &in->slice_mm },
-    };
-    for (size_t k = 0; k < sizeof opts / sizeof opts[0]; k++) {
-        if (cli_opt(argv, argc, i, opts[k].name, &v)) {
-            *opts[k].slot = v ? v : "";
-            return true;
-        }
-    }
-    return false;
-}
 
 int
 cli_input_load(const CliInput *in, Vol **out)
@@ -185,26 +153,6 @@ cli_parse_long(const char *s, long *out)
     return true;
 }
 
-bool
-cli_parse_range(const char *s, double *lo, double *hi)
-{
-    if (!s) {
-        return false;
-    }
-    /* the separator is the first ':' after the first character, so "-1000:400" works */
-    const char *c = strchr(s + 1, ':');
-    if (!c || c == s) {
-        return false;
-    }
-    char a[64];
-    size_t n = (size_t)(c - s);
-    if (n >= sizeof a) {
-        return false;
-    }
-    memcpy(a, s, n);
-    a[n] = '\0';
-    return cli_parse_double(a, lo) && cli_parse_double(c + 1, hi) && *hi > *lo;
-}
 
 static void
 cli_labels_draw(Pix *p, const Img *im)
@@ -281,45 +229,5 @@ cli_json_str(FILE *fp, const char *s)
     fputc('"', fp);
 }
 
-void
-cli_out_init_only(CliOut *o, unsigned accept)
-{
-    o->out = NULL;
-    o->window = NULL;
-    o->repeat = "1";
-    o->json = false;
-    o->labels = true;
-    o->accept = accept;
-}
 
-void
-cli_out_init(CliOut *o)
-{
-    cli_out_init_only(o, CLI_OUT_ALL);
-}
 
-int
-cli_out_opt(CliOut *o, const char *cmd, char **argv, int argc, int *i)
-{
-    const char *v;
-    unsigned a = o->accept;
-    if ((a & CLI_OUT_WINDOW) && cli_opt(argv, argc, i, "--window", &v)) {
-        o->window = v ? v : "";
-    } else if ((a & CLI_OUT_REPEAT) && cli_opt(argv, argc, i, "--repeat", &v)) {
-        o->repeat = v ? v : "";
-    } else if ((a & CLI_OUT_FILE)
-               && (cli_opt(argv, argc, i, "-o", &v) || cli_opt(argv, argc, i, "--output", &v))) {
-        if (!v) {
-            cli_usage(cmd, "-o needs a file name (or - for the terminal)");
-            return -CLI_USAGE;
-        }
-        o->out = v;
-    } else if ((a & CLI_OUT_JSON) && cli_flag(argv, i, "--json")) {
-        o->json = true;
-    } else if ((a & CLI_OUT_LABELS) && cli_flag(argv, i, "--no-labels")) {
-        o->labels = false;
-    } else {
-        return 0;
-    }
-    return 1;
-}
