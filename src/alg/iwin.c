@@ -1,6 +1,7 @@
 #include "iwin.h"
 
 #include <math.h>
+#include <string.h>
 
 int
 iwin_apply(Img **out, const Img *in, double lo, double hi, bool outside, size_t *kept,
@@ -53,4 +54,23 @@ iwin_apply(Img **out, const Img *in, double lo, double hi, bool outside, size_t 
     }
     *out = o;
     return ERR_OK;
+}
+
+bool
+iwin_preset(const char *name, double *lo, double *hi)
+{
+    static const struct {
+        const char *name;
+        double lo, hi;
+    } presets[] = {
+        { "bone", -450, 1050 }, { "soft", -160, 240 }, { "brain", 0, 80 }, { "lung", -1350, 150 },
+    };
+    for (size_t i = 0; i < sizeof presets / sizeof presets[0]; i++) {
+        if (strcmp(presets[i].name, name) == 0) {
+            *lo = presets[i].lo;
+            *hi = presets[i].hi;
+            return true;
+        }
+    }
+    return false;
 }

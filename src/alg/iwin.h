@@ -27,4 +27,10 @@
 int iwin_apply(Img **out, const Img *in, double lo, double hi, bool outside, size_t *kept,
                Err *e);
 
+/* Display windows of CT by tissue, in HU (width/level as on scanner
+ * consoles): IWIN_PRESETS names them in order.  Sets lo..hi and returns
+ * true for a known name. */
+#define IWIN_PRESETS "bone|soft|brain|lung"
+bool iwin_preset(const char *name, double *lo, double *hi);
+
 #endif

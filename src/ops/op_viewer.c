@@ -2,6 +2,7 @@
  * They have no command line (OP_UI) and no run function: the viewer does
  * them itself (src/ui/ui_ops.c); they are here so that menus, keys, forms and
  * help name them from the same table as everything else. */
+#include "../alg/iwin.h"
 #include "op.h"
 
 #define N(a) ((int)(sizeof a / sizeof a[0]))
@@ -24,7 +25,7 @@ static const OpField f_slice_step[] = {
       .help = "slices to move along the cut axis" },
 };
 static const OpField f_level[] = {
-    { .name = "preset", .kind = OPF_CHOICE, .choices = "auto|bone|soft|brain|lung|custom",
+    { .name = "preset", .kind = OPF_CHOICE, .choices = "auto|" IWIN_PRESETS "|custom",
       .def = "auto", .help = "auto: 0.5 and 99.5 percentiles; custom: the values below" },
     { .name = "lo", .kind = OPF_NUMBER, .min = -1e6, .max = 1e6, .step = 10,
       .when = "preset=custom", .help = "value drawn black" },

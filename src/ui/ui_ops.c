@@ -220,13 +220,6 @@ static void
 ui_op_level(Ui *ui, const UiArgs *a)
 {
     Err e;
-    /* CT presets as window width / level in HU */
-    static const struct {
-        const char *name;
-        double lo, hi;
-    } presets[] = {
-        { "bone", -450, 1050 }, { "soft", -160, 240 }, { "brain", 0, 80 }, { "lung", -1350, 150 },
-    };
     const char *p = ui_arg(a, "preset", "auto");
     double lo = ui->lo, hi = ui->hi;
     if (strcmp(p, "auto") == 0) {
@@ -237,12 +230,7 @@ ui_op_level(Ui *ui, const UiArgs *a)
         lo = ui_arg_num(a, "lo", lo);
         hi = ui_arg_num(a, "hi", hi);
     } else {
-        for (size_t i = 0; i < sizeof presets / sizeof presets[0]; i++) {
-            if (strcmp(presets[i].name, p) == 0) {
-                lo = presets[i].lo;
-                hi = presets[i].hi;
-            }
-        }
+        iwin_preset(p, &lo, &hi);
     }
     if (!(hi > lo)) {
         ui_say(ui, "window: the white value must be above the black one");
