@@ -1,5 +1,6 @@
 /* Tests of intensity-window editing (src/alg/iwin.c). */
 #include <math.h>
+#include <string.h>
 
 #include "alg/iwin.h"
 #include "core/img.h"
@@ -122,6 +123,25 @@ rgb_per_sample(void)
     img_free(im);
 }
 
+/* Every preset the viewer's level form offers is known, with lo < hi in HU. */
+static void
+presets_named_in_the_table(void)
+{
+    double lo = 0, hi = 0;
+    T_CHECK(iwin_preset("bone", &lo, &hi));
+    T_NEAR(lo, -450, 0);
+    T_NEAR(hi, 1050, 0);
+    char names[] = IWIN_PRESETS;
+    int n = 0;
+    for (char *p = strtok(names, "|"); p; p = strtok(NULL, "|"), n++) {
+        lo = hi = 0;
+        T_CHECK(iwin_preset(p, &lo, &hi));
+        T_CHECK(lo < hi);
+    }
+    T_EQ(n, 4);
+    T_CHECK(!iwin_preset("liver", &lo, &hi));
+}
+
 void t_iwin(void);
 void
 t_iwin(void)
@@ -130,4 +150,5 @@ t_iwin(void)
     T_RUN(outside_uses_the_kept_range);
     T_RUN(bad_windows_are_errors);
     T_RUN(rgb_per_sample);
+    T_RUN(presets_named_in_the_table);
 }
