@@ -47,11 +47,14 @@ TEST_GROUPS = $(patsubst tests/t_%.c,%,$(filter tests/t_%.c,$(TEST_SRC)))
 
 LIB_OBJ  = $(LIB_SRC:%.c=$(BUILD)/%.o)
 CLI_OBJ  = $(CLI_SRC:%.c=$(BUILD)/%.o) $(UI_SRC:%.c=$(BUILD)/%.o)
+# The command line and the viewer without main(): the unit tests reach them.
+APP_OBJ  = $(filter-out $(BUILD)/src/cli/main.o,$(CLI_OBJ))
 TEST_OBJ = $(TEST_SRC:%.c=$(BUILD)/%.o)
 
 BIN  = $(BUILD)/anamica
 TBIN = $(BUILD)/tests/run
 LIBA = $(BUILD)/libanamica.a
+APPA = $(BUILD)/libanamica_app.a
 
 .PHONY: FORCE man all run check sanitize bench install clean deps deps-test check-deps lint tests
 all: $(BIN)
@@ -61,6 +64,10 @@ $(BUILD)/%.o: %.c
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(PKG_CFLAGS) -MMD -MP -c $< -o $@
 
 $(LIBA): $(LIB_OBJ)
+	@rm -f $@
+	$(AR) rcs $@ $^
+
+$(APPA): $(APP_OBJ)
 	@rm -f $@
 	$(AR) rcs $@ $^
 
@@ -100,8 +107,8 @@ $(BUILD)/src/ui/ui_main.o: CPPFLAGS += -DANAMICA_KEYMAPS_DIR='"$(PREFIX)/share/a
 $(BUILD)/tests/main.o: $(BUILD)/tests/groups.inc
 $(BUILD)/tests/%.o: CPPFLAGS += -I$(BUILD)/tests -Isrc
 
-$(TBIN): $(TEST_OBJ) $(LIBA)
-	$(CC) $(CFLAGS) -o $@ $(TEST_OBJ) $(LIBA) $(LDFLAGS) $(LDLIBS)
+$(TBIN): $(TEST_OBJ) $(APPA) $(LIBA)
+	$(CC) $(CFLAGS) -o $@ $(TEST_OBJ) $(APPA) $(LIBA) $(LDFLAGS) $(LDLIBS)
 
 tests: $(BIN) $(TBIN)
 
