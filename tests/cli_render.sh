@@ -21,6 +21,20 @@ expect() {
 has() {
     if grep -q -- "$2" "$1"; then ok; else bad "$1 lacks '$2': $(head -c 300 "$1")"; fi
 }
+# Two PNGs with the same pixels (their decompressed IDAT data; other chunks,
+# such as the command line in tEXt, may differ).
+same_pixels() {
+    /usr/bin/python3 -c "
+import sys, zlib, struct
+def px(p):
+    b = open(p, 'rb').read(); p, d = 8, b''
+    while p < len(b):
+        n, t = struct.unpack('>I4s', b[p:p + 8])
+        d += b[p + 8:p + 8 + n] if t == b'IDAT' else b''
+        p += 12 + n
+    return zlib.decompress(d)
+sys.exit(px(sys.argv[1]) != px(sys.argv[2]))" "$1" "$2"
+}
 expect 0 "$A" render --help
 has "$T/out" "usage: anamica render IN"
 # --help names every field of both operations (from the table)
@@ -198,16 +212,7 @@ expect 2 "$A" rehearse "$T/sph.nii" --entry 0,-15,0 --target 0,0,0 --steps 3 --s
 # one step alone (what the viewer shows): the same picture as that numbered frame
 expect 0 "$A" rehearse "$T/sph.nii" --level 0 --entry 0,-15,0 --target 0,0,0 --cut-size 6x6 \
     --steps 3 --show-step 3 --size 24x24 -o "$T/r3.png"
-cmp -s "$T/r3.png" "$T/r_003.png" 2>/dev/null || /usr/bin/python3 -c "
-import sys, zlib, struct
-def px(p):
-    b = open(p, 'rb').read(); p, d = 8, b''
-    while p < len(b):
-        n, t = struct.unpack('>I4s', b[p:p + 8])
-        d += b[p + 8:p + 8 + n] if t == b'IDAT' else b''
-        p += 12 + n
-    return zlib.decompress(d)
-sys.exit(px(sys.argv[1]) != px(sys.argv[2]))" "$T/r3.png" "$T/r_003.png" && ok \
+cmp -s "$T/r3.png" "$T/r_003.png" 2>/dev/null || same_pixels "$T/r3.png" "$T/r_003.png" && ok \
     || bad "--show-step 3 differs from frame 3"
 # several cut blocks joined by ';'
 expect 0 "$A" render "$T/sph.nii" --mode surface --level 0 --cut "0:15,0:31,0:31;16:31,0:8,0:8" \
@@ -217,16 +222,7 @@ has "$T/out" '"cuts": 2'
 expect 0 "$A" render "$T/sph.nii" --mode surface --level 0 --cut 0:15,0:31,0:31 \
     --cut 16:31,0:8,0:8 --json -o "$T/c3.png"
 has "$T/out" '"cuts": 2'
-/usr/bin/python3 -c "
-import sys, zlib, struct
-def px(p):
-    b = open(p, 'rb').read(); p, d = 8, b''
-    while p < len(b):
-        n, t = struct.unpack('>I4s', b[p:p + 8])
-        d += b[p + 8:p + 8 + n] if t == b'IDAT' else b''
-        p += 12 + n
-    return zlib.decompress(d)
-sys.exit(px(sys.argv[1]) != px(sys.argv[2]))" "$T/c2.png" "$T/c3.png" && ok \
+same_pixels "$T/c2.png" "$T/c3.png" && ok \
     || bad "--cut A --cut B differs from --cut 'A;B'"
 # any other option given twice is refused, not silently the last
 expect 2 "$A" render "$T/sph.nii" --mode surface --level 0 --az 10 --azimuth 20 -o "$T/x.png"

@@ -12,6 +12,7 @@
 
 #include "../core/err.h"
 #include "../core/img.h"
+#include "../core/text.h"
 #include "../core/vol.h"
 #include "../io/vio.h"
 
@@ -79,8 +80,5 @@ bool cli_parse_long(const char *s, long *out);
 /* Writes an Img: .png (windowed grey/RGB), .six/.sixel or "-" (sixel),
  * a volume name (float values kept).  lo/hi window the display outputs. */
 int cli_img_write(const char *path, const Img *im, double lo, double hi, bool labels);
-
-/* JSON string with escapes. */
-void cli_json_str(FILE *fp, const char *s);
 
 #endif

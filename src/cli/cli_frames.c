@@ -242,7 +242,7 @@ cli_emit_frames(const OpArgs *a, const OpResult *res)
             const OpFrame *f = &res->frames[i];
             printf("%s{%s%s\"frame\": ", i ? ", " : "", f->json ? f->json : "",
                    f->json ? ", " : "");
-            cli_json_str(stdout, path[i]);
+            text_json_put(stdout, path[i]);
             if (apng) {
                 printf(", \"index\": %d", i + 1);
             }

@@ -60,7 +60,7 @@ json(FILE *fp, const OpArgs *a, const OpResult *res)
     fprintf(fp, "{\"op\": \"%s\"", a->op->name);
     if (a->n_pos > 0) {
         fprintf(fp, ", \"file\": ");
-        cli_json_str(fp, a->pos[0]);
+        text_json_put(fp, a->pos[0]);
     }
     for (int i = 0; i < res->n_m; i++) {
         double v = res->m[i].value;

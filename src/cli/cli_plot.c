@@ -118,9 +118,9 @@ emit_json(FILE *fp, const OpArgs *a, const OpResult *res)
     }
     fprintf(fp, ", \"seconds\": %.9f%s%s, \"style\": \"%s\", \"xlabel\": ", res->seconds,
             res->json ? ", " : "", res->json ? res->json : "", style_name(res->plot_style));
-    cli_json_str(fp, res->xlabel);
+    text_json_put(fp, res->xlabel);
     fprintf(fp, ", \"ylabel\": ");
-    cli_json_str(fp, res->ylabel);
+    text_json_put(fp, res->ylabel);
     json_array(fp, "x", res->x, res->n + (bins_style(res->plot_style) ? 1 : 0));
     json_array(fp, "y", res->y, res->n);
     if (res->y2) {

@@ -211,23 +211,3 @@ cli_img_write(const char *path, const Img *im, double lo, double hi, bool labels
     pix_free(p);
     return rc ? cli_fail(&e) : CLI_OK;
 }
-
-void
-cli_json_str(FILE *fp, const char *s)
-{
-    fputc('"', fp);
-    for (; s && *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\') {
-            fprintf(fp, "\\%c", c);
-        } else if (c < 0x20) {
-            fprintf(fp, "\\u%04x", c);
-        } else {
-            fputc(c, fp);
-        }
-    }
-    fputc('"', fp);
-}
-
-
-

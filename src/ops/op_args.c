@@ -135,22 +135,29 @@ in_range(const OpField *f, double x)
     return (f->flags & OPF_POSITIVE ? x > f->min : x >= f->min) && x <= f->max;
 }
 
+/* The number in p[0 .. len) as v[*n] (*n < max), counted in *n; false when
+ * it is not one or there is no room. */
+static bool
+take_num(const char *p, size_t len, double *v, int *n, int max)
+{
+    char tok[64];
+    if (len == 0 || len >= sizeof tok || *n >= max) {
+        return false;
+    }
+    memcpy(tok, p, len);
+    tok[len] = '\0';
+    return parse_num(tok, &v[(*n)++]);
+}
+
 /* Numbers separated by sep into v (at most max); returns the count, or -1. */
 static int
 parse_list(const char *s, char sep, double *v, int max)
 {
     int n = 0;
     const char *p = s;
-    char tok[64];
     for (;;) {
         const char *q = strchr(p, sep);
-        size_t len = q ? (size_t)(q - p) : strlen(p);
-        if (len == 0 || len >= sizeof tok || n >= max) {
-            return -1;
-        }
-        memcpy(tok, p, len);
-        tok[len] = '\0';
-        if (!parse_num(tok, &v[n++])) {
+        if (!take_num(p, q ? (size_t)(q - p) : strlen(p), v, &n, max)) {
             return -1;
         }
         if (!q) {
@@ -169,14 +176,8 @@ parse_roi_numbers(const char *s, double *v, int max)
     int n = 0;
     const char *p = s + strspn(s, " ");
     while (*p) {
-        char tok[64];
         size_t len = strcspn(p, ",; ");
-        if (len == 0 || len >= sizeof tok || n >= max) {
-            return -1;
-        }
-        memcpy(tok, p, len);
-        tok[len] = '\0';
-        if (!parse_num(tok, &v[n++])) {
+        if (!take_num(p, len, v, &n, max)) {
             return -1;
         }
         p += len;

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "../alg/calc.h"
+#include "../core/text.h"
 #include "op.h"
 
 #define N_IN ((int)(sizeof ((OpIn *)0)->imgs / sizeof ((OpIn *)0)->imgs[0]))
@@ -17,30 +18,6 @@ static const OpField fields[] = {
     { .name = "expr", .kind = OPF_TEXT, .rule = "the first argument",
       .help = "the expression, e.g. 'b = a - gauss(a, 2)' (one that starts with '-' goes here)" },
 };
-
-/* s as a quoted JSON string, in a new buffer (free()), or NULL. */
-static char *
-json_str(const char *s)
-{
-    char *b = malloc(strlen(s) * 6 + 3), *p = b;
-    if (!b) {
-        return NULL;
-    }
-    *p++ = '"';
-    for (const unsigned char *c = (const unsigned char *)s; *c; c++) {
-        if (*c == '"' || *c == '\\') {
-            *p++ = '\\';
-            *p++ = (char)*c;
-        } else if (*c < 0x20) {
-            p += sprintf(p, "\\u%04x", *c);
-        } else {
-            *p++ = (char)*c;
-        }
-    }
-    *p++ = '"';
-    *p = '\0';
-    return b;
-}
 
 /* Checks a NAME=IN argument and copies NAME into name; ERR_USAGE. */
 static int
@@ -108,7 +85,7 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     Img *out = NULL;
     rc = calc_eval(&out, prog, names, imgs, n, in->threads, e);
     const char *on = calc_output_name(prog);
-    char *jo = json_str(on ? on : ""), *je = json_str(expr);
+    char *jo = text_json(on ? on : ""), *je = text_json(expr);
     calc_free(prog);
     if (rc || !jo || !je) {
         free(jo);
@@ -127,14 +104,11 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     } else {
         snprintf(range, sizeof range, "[%.9g, %.9g]", lo, hi);
     }
-    size_t len = strlen(jo) + strlen(je) + strlen(range) + 64;
-    if ((res->json = malloc(len)) != NULL) {
-        snprintf(res->json, len, "\"output\": %s, \"expression\": %s, \"range\": %s", jo, je,
-                 range);
-    }
+    rc = text_catf(&res->json, e, "\"output\": %s, \"expression\": %s, \"range\": %s", jo, je,
+                   range);
     free(jo);
     free(je);
-    return res->json ? ERR_OK : err_set(e, ERR_NOMEM, "calc: out of memory");
+    return rc;
 }
 
 OP_DECLARE(calc) = {

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "../alg/histeq.h"
+#include "../core/text.h"
 #include "op.h"
 
 #define STR_(x) #x
@@ -80,10 +81,7 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     res->window[1] = hi > lo ? hi : lo + 1;
     snprintf(res->title, sizeof res->title, "equalize");
     op_measure(res, "bins", HISTEQ_BINS, NULL);
-    char buf[96];
-    snprintf(buf, sizeof buf, "\"range\": [%.9g, %.9g]", lo, hi);
-    res->json = strdup(buf);
-    return res->json ? ERR_OK : err_set(e, ERR_NOMEM, "equalize: out of memory");
+    return text_catf(&res->json, e, "\"range\": [%.9g, %.9g]", lo, hi);
 }
 
 OP_DECLARE(equalize) = {

@@ -2,6 +2,7 @@
  * all written from the table. */
 #include <string.h>
 
+#include "../core/text.h"
 #include "op.h"
 #include "op_groups.h"
 
@@ -166,17 +167,7 @@ jstr(FILE *fp, const char *s)
         fputs("null", fp);
         return;
     }
-    fputc('"', fp);
-    for (const char *c = s; *c; c++) {
-        if (*c == '"' || *c == '\\') {
-            fprintf(fp, "\\%c", *c);
-        } else if ((unsigned char)*c < 0x20) {
-            fprintf(fp, "\\u%04x", (unsigned char)*c);
-        } else {
-            fputc(*c, fp);
-        }
-    }
-    fputc('"', fp);
+    text_json_put(fp, s);
 }
 
 static void

@@ -6,6 +6,7 @@
 #include "../alg/hist.h"
 #include "../alg/roi.h"
 #include "../core/alloc.h"
+#include "../core/text.h"
 #include "../show/plot.h"
 #include "op.h"
 
@@ -94,10 +95,8 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     snprintf(res->ylabel, sizeof res->ylabel, "pixels");
     snprintf(res->title, sizeof res->title, "histogram, %llu pixels, mean %.4g",
              (unsigned long long)h.n, h.mean);
-    char t[160];
-    snprintf(t, sizeof t, "histogram: %llu pixels, mean %.6g, sd %.6g, min %.6g, max %.6g",
-             (unsigned long long)h.n, h.mean, h.sd, h.min, h.max);
-    res->text = strdup(t);
+    res->text = text_printf("histogram: %llu pixels, mean %.6g, sd %.6g, min %.6g, max %.6g",
+                            (unsigned long long)h.n, h.mean, h.sd, h.min, h.max);
     op_measure(res, "bins", h.bins, NULL);
     op_measure(res, "pixels", (double)h.n, NULL);
     op_measure(res, "in_range", (double)h.n_in, NULL);

@@ -5,37 +5,20 @@
 
 #include "../alg/oslice.h"
 #include "../core/orient.h"
+#include "../core/text.h"
 #include "op.h"
 
 static const char *const xform_names[VOL_XFORM_COUNT] = {
     "none (spacing only)", "qform", "sform", "header", "dicom",
 };
 
-/* s as a JSON string (quotes, backslashes and control bytes escaped). */
-static void
-json_str(FILE *fp, const char *s)
-{
-    fputc('"', fp);
-    for (; s && *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\') {
-            fprintf(fp, "\\%c", c);
-        } else if (c < 0x20) {
-            fprintf(fp, "\\u%04x", c);
-        } else {
-            fputc(c, fp);
-        }
-    }
-    fputc('"', fp);
-}
-
 static void
 info_json(FILE *fp, const Vol *v, const char *path, double lo, double hi, const char *codes)
 {
     fprintf(fp, "\"file\": ");
-    json_str(fp, path);
+    text_json_put(fp, path);
     fprintf(fp, ", \"format\": ");
-    json_str(fp, v->format);
+    text_json_put(fp, v->format);
     fprintf(fp, ", \"dims\": [%zu, %zu, %zu], \"frames\": %d, \"frame\": %d", v->dim[0],
             v->dim[1], v->dim[2], v->n_frames, v->frame);
     /* 7 digits: headers store geometry as float32, more digits are noise */
@@ -63,7 +46,7 @@ info_json(FILE *fp, const Vol *v, const char *path, double lo, double hi, const 
                 oslice_count(v, (OsliceAxis)a));
     }
     fprintf(fp, "}, \"description\": ");
-    json_str(fp, v->descrip);
+    text_json_put(fp, v->descrip);
 }
 
 static void

@@ -108,7 +108,7 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     op_measure(res, "boundary_edges", (double)mm.boundary_edges, NULL);
     op_measure(res, "degenerate", (double)mm.degenerate, NULL);
     op_measure(res, "duplicate", (double)mm.duplicate, NULL);
-    res->json = op_vol_strf("\"closed\": %s, \"manifold\": %s, \"oriented\": %s, "
+    res->json = text_printf("\"closed\": %s, \"manifold\": %s, \"oriented\": %s, "
                             "\"bbox_min\": [%.6g, %.6g, %.6g], \"bbox_max\": [%.6g, %.6g, %.6g]",
                             mm.closed ? "true" : "false", mm.manifold ? "true" : "false",
                             mm.oriented ? "true" : "false", mm.bbox_min[0], mm.bbox_min[1],
@@ -119,7 +119,7 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
                  mm.bbox_min[0], mm.bbox_max[0], mm.bbox_min[1], mm.bbox_max[1],
                  mm.bbox_min[2], mm.bbox_max[2]);
     }
-    res->text = op_vol_strf("isosurface at %g: %zu triangles, %zu vertices\n"
+    res->text = text_printf("isosurface at %g: %zu triangles, %zu vertices\n"
                             "area %.2f mm2, enclosed volume %.2f mm3 (%ld of %ld components "
                             "closed)\neuler %ld, genus %ld, %s, %s, %s\n%s",
                             o.level, m->n_tri, m->n_vert, mm.area_mm2, mm.volume_mm3,

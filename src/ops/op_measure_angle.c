@@ -6,24 +6,17 @@
 #include "op_measure.h"
 
 static const OpField fields[] = {
-    { .name = "at", .kind = OPF_POINT, .dims = 3, .unit = "voxels", .min = -OPM_IJK_MAX,
-      .max = OPM_IJK_MAX, .flags = OPF_CLI,
-      .help = "the vertex: voxel indices I,J,K (fractions allowed; patient mm with --ras)" },
-    { .name = "a", .kind = OPF_POINT, .dims = 3, .unit = "voxels", .min = -OPM_IJK_MAX,
-      .max = OPM_IJK_MAX, .flags = OPF_CLI, .help = "the end of the first ray, as --at" },
-    { .name = "b", .kind = OPF_POINT, .dims = 3, .unit = "voxels", .min = -OPM_IJK_MAX,
-      .max = OPM_IJK_MAX, .flags = OPF_CLI, .help = "the end of the second ray, as --at" },
+    OPM_POINT_IJK("at",
+                  "the vertex: voxel indices I,J,K (fractions allowed; patient mm with --ras)"),
+    OPM_POINT_IJK("a", "the end of the first ray, as --at"),
+    OPM_POINT_IJK("b", "the end of the second ray, as --at"),
     { .name = "ras", .kind = OPF_FLAG, .flags = OPF_CLI,
       .help = "--at, --a and --b are patient RAS mm, not voxel indices" },
-    { .name = "at-ras", .kind = OPF_POINT, .dims = 3, .unit = "mm", .min = -OPM_RAS_MAX,
-      .max = OPM_RAS_MAX, .pick = OPP_PICK_BEFORE,
-      .help = "the vertex in patient RAS mm (instead of --at)" },
-    { .name = "a-ras", .kind = OPF_POINT, .dims = 3, .unit = "mm", .min = -OPM_RAS_MAX,
-      .max = OPM_RAS_MAX, .pick = OPP_PICK_FIRST3,
-      .help = "the end of the first ray in patient RAS mm (instead of --a)" },
-    { .name = "b-ras", .kind = OPF_POINT, .dims = 3, .unit = "mm", .min = -OPM_RAS_MAX,
-      .max = OPM_RAS_MAX, .pick = OPP_PICK_LAST,
-      .help = "the end of the second ray in patient RAS mm (instead of --b)" },
+    OPM_POINT_RAS("at-ras", OPP_PICK_BEFORE, "the vertex in patient RAS mm (instead of --at)"),
+    OPM_POINT_RAS("a-ras", OPP_PICK_FIRST3,
+                  "the end of the first ray in patient RAS mm (instead of --a)"),
+    OPM_POINT_RAS("b-ras", OPP_PICK_LAST,
+                  "the end of the second ray in patient RAS mm (instead of --b)"),
 };
 
 static int
@@ -44,9 +37,9 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     op_measure(res, "angle_deg", deg, "degrees");
     op_measure(res, "a_mm", meas_distance(p[0], p[1]), "mm");
     op_measure(res, "b_mm", meas_distance(p[0], p[2]), "mm");
-    return opm_cat(&res->json, e, "\"at_ras\": [%.6g, %.6g, %.6g], \"a_ras\": [%.6g, %.6g, %.6g], "
-                   "\"b_ras\": [%.6g, %.6g, %.6g]", p[0][0], p[0][1], p[0][2], p[1][0], p[1][1],
-                   p[1][2], p[2][0], p[2][1], p[2][2]);
+    return text_catf(&res->json, e, "\"at_ras\": [%.6g, %.6g, %.6g], "
+                     "\"a_ras\": [%.6g, %.6g, %.6g], \"b_ras\": [%.6g, %.6g, %.6g]", p[0][0],
+                     p[0][1], p[0][2], p[1][0], p[1][1], p[1][2], p[2][0], p[2][1], p[2][2]);
 }
 
 OP_DECLARE(measure_angle) = {

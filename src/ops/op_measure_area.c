@@ -50,9 +50,9 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     op_measure(res, "mask_pixels", (double)count, NULL);
     op_measure(res, "mask_mm2", known ? (double)count * sx * sy : NAN, "mm2");
     if (known) {
-        return opm_cat(&res->json, e, "\"spacing_mm\": [%.6g, %.6g]", sx, sy);
+        return text_catf(&res->json, e, "\"spacing_mm\": [%.6g, %.6g]", sx, sy);
     }
-    return opm_cat(&res->json, e, "\"spacing_mm\": null");
+    return text_catf(&res->json, e, "\"spacing_mm\": null");
 }
 
 OP_DECLARE(measure_area) = {

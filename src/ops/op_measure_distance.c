@@ -6,19 +6,13 @@
 #include "op_measure.h"
 
 static const OpField fields[] = {
-    { .name = "from", .kind = OPF_POINT, .dims = 3, .unit = "voxels", .min = -OPM_IJK_MAX,
-      .max = OPM_IJK_MAX, .flags = OPF_CLI,
-      .help = "first point: voxel indices I,J,K (fractions allowed; patient mm with --ras)" },
-    { .name = "to", .kind = OPF_POINT, .dims = 3, .unit = "voxels", .min = -OPM_IJK_MAX,
-      .max = OPM_IJK_MAX, .flags = OPF_CLI, .help = "second point, as --from" },
+    OPM_POINT_IJK("from",
+                  "first point: voxel indices I,J,K (fractions allowed; patient mm with --ras)"),
+    OPM_POINT_IJK("to", "second point, as --from"),
     { .name = "ras", .kind = OPF_FLAG, .flags = OPF_CLI,
       .help = "--from and --to are patient RAS mm, not voxel indices" },
-    { .name = "from-ras", .kind = OPF_POINT, .dims = 3, .unit = "mm", .min = -OPM_RAS_MAX,
-      .max = OPM_RAS_MAX, .pick = OPP_PICK_BEFORE,
-      .help = "first point in patient RAS mm (instead of --from)" },
-    { .name = "to-ras", .kind = OPF_POINT, .dims = 3, .unit = "mm", .min = -OPM_RAS_MAX,
-      .max = OPM_RAS_MAX, .pick = OPP_PICK_LAST,
-      .help = "second point in patient RAS mm (instead of --to)" },
+    OPM_POINT_RAS("from-ras", OPP_PICK_BEFORE, "first point in patient RAS mm (instead of --from)"),
+    OPM_POINT_RAS("to-ras", OPP_PICK_LAST, "second point in patient RAS mm (instead of --to)"),
 };
 
 static int
@@ -34,9 +28,9 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     res->kind = OPR_MEASURES;
     snprintf(res->title, sizeof res->title, "distance");
     op_measure(res, "distance_mm", meas_distance(p[0], p[1]), "mm");
-    return opm_cat(&res->json, e, "\"from_ras\": [%.6g, %.6g, %.6g], "
-                   "\"to_ras\": [%.6g, %.6g, %.6g]", p[0][0], p[0][1], p[0][2], p[1][0],
-                   p[1][1], p[1][2]);
+    return text_catf(&res->json, e, "\"from_ras\": [%.6g, %.6g, %.6g], "
+                     "\"to_ras\": [%.6g, %.6g, %.6g]", p[0][0], p[0][1], p[0][2], p[1][0],
+                     p[1][1], p[1][2]);
 }
 
 OP_DECLARE(measure_distance) = {

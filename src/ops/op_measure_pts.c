@@ -1,5 +1,4 @@
 /* op_measure_pts.c - helpers of the `measure` operations (op_measure.h). */
-#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -25,24 +24,5 @@ opm_point(const OpArgs *a, const Vol *v, const char *name, double ras[3], Err *e
     } else {
         vol_index_to_ras(v, p, ras);
     }
-    return ERR_OK;
-}
-
-int
-opm_cat(char **s, Err *e, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    int add = vsnprintf(NULL, 0, fmt, ap);
-    va_end(ap);
-    size_t old = *s ? strlen(*s) : 0;
-    char *n = add < 0 ? NULL : realloc(*s, old + (size_t)add + 1);
-    if (!n) {
-        return err_set(e, ERR_NOMEM, "out of memory");
-    }
-    va_start(ap, fmt);
-    vsnprintf(n + old, (size_t)add + 1, fmt, ap);
-    va_end(ap);
-    *s = n;
     return ERR_OK;
 }

@@ -119,22 +119,15 @@ mesh_json(OpResult *res, const Mesh *m, const char *path, MeshMeasure *mm_out, E
         return rc;
     }
     *mm_out = mm;
-    if ((rc = opm_cat(&res->json, e, ", \"mesh\": {\"path\": \"")) != ERR_OK) {
-        return rc;
-    }
-    for (const char *p = path ? path : ""; *p && !rc; p++) {
-        unsigned char ch = (unsigned char)*p;
-        rc = ch < 0x20 || ch == '"' || ch == '\\' ? opm_cat(&res->json, e, "\\u%04x", ch)
-                                                  : opm_cat(&res->json, e, "%c", ch);
-    }
-    if (rc) {
-        return rc;
-    }
-    return opm_cat(&res->json, e, "\", \"vertices\": %zu, \"triangles\": %zu, "
-                   "\"volume_mm3\": %.10g, \"area_mm2\": %.10g, \"closed\": %s, "
-                   "\"oriented\": %s, \"genus\": %ld}", m->n_vert, m->n_tri, mm.volume_mm3,
-                   mm.area_mm2, mm.closed ? "true" : "false", mm.oriented ? "true" : "false",
-                   mm.genus_total);
+    char *q = text_json(path);
+    rc = !q ? err_set(e, ERR_NOMEM, "out of memory")
+            : text_catf(&res->json, e, ", \"mesh\": {\"path\": %s, \"vertices\": %zu, "
+                        "\"triangles\": %zu, \"volume_mm3\": %.10g, \"area_mm2\": %.10g, "
+                        "\"closed\": %s, \"oriented\": %s, \"genus\": %ld}", q, m->n_vert,
+                        m->n_tri, mm.volume_mm3, mm.area_mm2, mm.closed ? "true" : "false",
+                        mm.oriented ? "true" : "false", mm.genus_total);
+    free(q);
+    return rc;
 }
 
 static int
@@ -205,18 +198,18 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     op_measure(res, "spacing_mm", d, "mm");
     op_measure(res, "thickness_mm", d - gap, "mm");
     op_measure(res, "gap_mm", gap, "mm");
-    if ((rc = opm_cat(&text, e, "volume %.6g mm3 (%d slices %d..%d along %c, spacing %g mm, "
-                      "thickness %g mm, gap %g mm)\n", mv.volume_mm3, mv.n_slices,
-                      mv.first_slice, mv.last_slice, 'x' + ax, d, d - gap, gap))) {
+    if ((rc = text_catf(&text, e, "volume %.6g mm3 (%d slices %d..%d along %c, spacing %g mm, "
+                        "thickness %g mm, gap %g mm)\n", mv.volume_mm3, mv.n_slices,
+                        mv.first_slice, mv.last_slice, 'x' + ax, d, d - gap, gap))) {
         goto done;
     }
-    if ((rc = opm_cat(&res->json, e, "\"axis\": \"%c\", \"areas_mm2\": [", 'x' + ax))) {
+    if ((rc = text_catf(&res->json, e, "\"axis\": \"%c\", \"areas_mm2\": [", 'x' + ax))) {
         goto done;
     }
     for (int i = 0; i < mv.n_slices && !rc; i++) {
-        rc = opm_cat(&res->json, e, "%s%.8g", i ? ", " : "", mv.area_mm2[i]);
+        rc = text_catf(&res->json, e, "%s%.8g", i ? ", " : "", mv.area_mm2[i]);
     }
-    if (rc || (rc = opm_cat(&res->json, e, "]"))) {
+    if (rc || (rc = text_catf(&res->json, e, "]"))) {
         goto done;
     }
     int nr;
@@ -231,10 +224,10 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
         op_measure(res, "voxels_inside", (double)inside, NULL);
         op_measure(res, "voxels_in_range", (double)in_range, NULL);
         op_measure(res, "voxel_volume_mm3", (double)in_range * vox_mm3, "mm3");
-        if ((rc = opm_cat(&res->json, e, ", \"threshold\": [%.10g, %.10g]", thr[0], thr[1]))
-            || (rc = opm_cat(&text, e, "voxels inside the contours: %zu, in %g..%g: %zu = %.6g "
-                             "mm3\n", inside, thr[0], thr[1], in_range,
-                             (double)in_range * vox_mm3))) {
+        if ((rc = text_catf(&res->json, e, ", \"threshold\": [%.10g, %.10g]", thr[0], thr[1]))
+            || (rc = text_catf(&text, e, "voxels inside the contours: %zu, in %g..%g: %zu = %.6g "
+                               "mm3\n", inside, thr[0], thr[1], in_range,
+                               (double)in_range * vox_mm3))) {
             goto done;
         }
     }
@@ -246,9 +239,9 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
             err_wrap(e, "%s", cpath);
             goto done;
         }
-        if ((rc = opm_cat(&text, e, "mesh %s: %zu triangles, enclosed volume %.6g mm3, %s\n",
-                          mesh_out ? mesh_out : "(not written)", m.n_tri, mm.volume_mm3,
-                          mm.closed ? "closed" : "NOT closed"))) {
+        if ((rc = text_catf(&text, e, "mesh %s: %zu triangles, enclosed volume %.6g mm3, %s\n",
+                            mesh_out ? mesh_out : "(not written)", m.n_tri, mm.volume_mm3,
+                            mm.closed ? "closed" : "NOT closed"))) {
             goto done;
         }
         /* the driver writes --mesh and draws --render (cli_mesh.c); its text

@@ -23,7 +23,7 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     snprintf(res->title, sizeof res->title, "voxels");
     op_measure(res, "voxels", (double)count, NULL);
     op_measure(res, "volume_mm3", mm3, "mm3");
-    return opm_cat(&res->json, e, "\"threshold\": [%.10g, %.10g]", thr[0], thr[1]);
+    return text_catf(&res->json, e, "\"threshold\": [%.10g, %.10g]", thr[0], thr[1]);
 }
 
 OP_DECLARE(measure_voxels) = {

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "../alg/phantom.h"
+#include "../core/text.h"
 #include "op.h"
 
 static const OpField fields[] = {
@@ -12,28 +13,6 @@ static const OpField fields[] = {
     { .name = "spacing", .kind = OPF_NUMBER, .min = 0, .max = 1000, .def = "1", .unit = "mm",
       .step = 0.5, .flags = OPF_POSITIVE, .help = "voxel size (the same on every axis)" },
 };
-
-/* s as a JSON string into buf (quotes and backslashes escaped, control bytes
- * as \u00XX); truncated safely when buf is short. */
-static void
-json_str(char *buf, size_t len, const char *s)
-{
-    size_t n = 0;
-    buf[n++] = '"';
-    for (; s && *s && n + 8 < len; s++) {
-        unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\') {
-            buf[n++] = '\\';
-            buf[n++] = (char)c;
-        } else if (c < 0x20) {
-            n += (size_t)snprintf(buf + n, len - n, "\\u%04x", c);
-        } else {
-            buf[n++] = (char)c;
-        }
-    }
-    buf[n++] = '"';
-    buf[n] = 0;
-}
 
 static int
 run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
@@ -50,23 +29,16 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     if (phantom_make(&vol, k, size, spacing, &info, e)) {
         return e->code;
     }
-    char file[1024];
-    if (op_has(a, "output")) {
-        json_str(file, sizeof file, op_str(a, "output"));
-    } else {
-        snprintf(file, sizeof file, "null");
-    }
-    const char *fmt = "\"phantom\": \"%s\", \"size\": %d, \"spacing\": %.9g, \"file\": %s, "
-                      "\"radius_mm\": [%.9g, %.9g]";
-    int n = snprintf(NULL, 0, fmt, phantom_name(k), size, spacing, file, info.radius_mm[0],
-                     info.radius_mm[1]);
-    res->json = n < 0 ? NULL : malloc((size_t)n + 1);
-    if (!res->json) {
+    char *file = op_has(a, "output") ? text_json(op_str(a, "output")) : NULL;
+    int rc = op_has(a, "output") && !file ? err_set(e, ERR_NOMEM, "out of memory")
+             : text_catf(&res->json, e, "\"phantom\": \"%s\", \"size\": %d, \"spacing\": %.9g, "
+                         "\"file\": %s, \"radius_mm\": [%.9g, %.9g]", phantom_name(k), size,
+                         spacing, file ? file : "null", info.radius_mm[0], info.radius_mm[1]);
+    free(file);
+    if (rc) {
         vol_unref(vol);
-        return err_set(e, ERR_NOMEM, "out of memory");
+        return rc;
     }
-    snprintf(res->json, (size_t)n + 1, fmt, phantom_name(k), size, spacing, file,
-             info.radius_mm[0], info.radius_mm[1]);
     res->kind = OPR_VOLUME;
     res->vol = vol;
     op_measure(res, "level", info.level, NULL);

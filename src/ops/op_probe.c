@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "../alg/probe.h"
+#include "../core/text.h"
 #include "op.h"
 
 static const OpField fields[] = {
@@ -36,20 +37,16 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     op_measure(res, "gy", p.gy, p.mm ? "per mm" : "per pixel");
     op_measure(res, "magnitude", p.mag, p.mm ? "per mm" : "per pixel");
     op_measure(res, "direction_deg", p.angle_deg, "degrees");
-    char buf[256];
-    int len = snprintf(buf, sizeof buf, "\"gradient\": [%.9g, %.9g], \"per\": \"%s\"", p.gx,
+    int rc = text_catf(&res->json, e, "\"gradient\": [%.9g, %.9g], \"per\": \"%s\"", p.gx,
                        p.gy, per);
-    if (p.has_pos) {
+    if (p.has_pos && !rc) {
         op_measure(res, "ras_x", p.ras[0], "mm");
         op_measure(res, "ras_y", p.ras[1], "mm");
         op_measure(res, "ras_z", p.ras[2], "mm");
-        snprintf(buf + len, sizeof buf - (size_t)len, ", \"ras\": [%.6g, %.6g, %.6g]", p.ras[0],
-                 p.ras[1], p.ras[2]);
+        rc = text_catf(&res->json, e, ", \"ras\": [%.6g, %.6g, %.6g]", p.ras[0], p.ras[1],
+                       p.ras[2]);
     }
-    if (!(res->json = strdup(buf))) {
-        return err_set(e, ERR_NOMEM, "out of memory");
-    }
-    return ERR_OK;
+    return rc;
 }
 
 OP_DECLARE(probe) = {

@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "../alg/probe.h"
+#include "../core/text.h"
 #include "../show/plot.h"
 #include "op.h"
 
@@ -39,10 +40,8 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     }
     res->x = malloc(sizeof(double) * (size_t)pr.n);
     res->y = malloc(sizeof(double) * (size_t)pr.n);
-    char extra[256];
-    snprintf(extra, sizeof extra, "\"from\": [%.9g, %.9g], \"to\": [%.9g, %.9g], "
-             "\"unit\": \"%s\"", p0[0], p0[1], p1[0], p1[1], pr.mm ? "mm" : "pixels");
-    res->json = strdup(extra);
+    res->json = text_printf("\"from\": [%.9g, %.9g], \"to\": [%.9g, %.9g], \"unit\": \"%s\"",
+                            p0[0], p0[1], p1[0], p1[1], pr.mm ? "mm" : "pixels");
     if (!res->x || !res->y || !res->json) {
         probe_profile_free(&pr);
         return err_set(e, ERR_NOMEM, "out of memory");

@@ -433,7 +433,7 @@ rehearse_all(OpResult *res, const OpArgs *a, RenderJob *j, Vol *vol, Progress *p
         }
         res->n_frames++;
         snprintf(fr->caption, sizeof fr->caption, "step %d depth %.2f mm", s, d);
-        fr->json = op_vol_strf("\"step\": %d, \"depth_mm\": %.3f", s, d);
+        fr->json = text_printf("\"step\": %d, \"depth_mm\": %.3f", s, d);
         rc = fr->json ? ERR_OK : err_set(e, ERR_NOMEM, "rehearsal: out of memory");
     }
     vren_bricks_free(br);

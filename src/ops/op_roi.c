@@ -11,6 +11,7 @@
 
 #include "../alg/pctl.h"
 #include "../alg/roi.h"
+#include "../core/text.h"
 #include "op.h"
 
 /* The option of each RoiKind (ROI_RECT, ROI_POLY, ROI_CIRCLE, ROI_BSPLINE),
@@ -118,13 +119,10 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     res->window[1] = hi;
     snprintf(res->title, sizeof res->title, "roi");
     op_measure(res, "pixels", (double)count, NULL);
-    char buf[256];
-    snprintf(buf, sizeof buf, "\"box\": [%d, %d, %d, %d], \"kind\": \"%s\", \"outside\": %s, "
-             "\"crop\": %s, \"self_intersecting\": %s", box[0], box[1], box[2], box[3],
-             roi_kind_name(kind), outside ? "true" : "false", crop ? "true" : "false",
-             self ? "true" : "false");
-    res->json = strdup(buf);
-    return res->json ? ERR_OK : err_set(e, ERR_NOMEM, "roi: out of memory");
+    return text_catf(&res->json, e, "\"box\": [%d, %d, %d, %d], \"kind\": \"%s\", "
+                     "\"outside\": %s, \"crop\": %s, \"self_intersecting\": %s", box[0], box[1],
+                     box[2], box[3], roi_kind_name(kind), outside ? "true" : "false",
+                     crop ? "true" : "false", self ? "true" : "false");
 }
 
 OP_DECLARE(roi) = {

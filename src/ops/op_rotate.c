@@ -1,8 +1,6 @@
 /* op_rotate.c - `rotate`: turn a 2-D image by quarter turns, no resampling. */
-#include <stdlib.h>
-#include <string.h>
-
 #include "../alg/rot.h"
+#include "../core/text.h"
 #include "op.h"
 
 static const OpField fields[] = {
@@ -26,12 +24,9 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     res->img = r;
     snprintf(res->title, sizeof res->title, "rotate");
     op_measure(res, "quarter_turns", k, NULL);
-    char buf[256];
-    snprintf(buf, sizeof buf, "\"labels\": {\"left\": \"%s\", \"right\": \"%s\", \"top\": \"%s\", "
-             "\"bottom\": \"%s\"}", r->edge[IMG_EDGE_LEFT], r->edge[IMG_EDGE_RIGHT],
-             r->edge[IMG_EDGE_TOP], r->edge[IMG_EDGE_BOTTOM]);
-    res->json = strdup(buf);
-    return res->json ? ERR_OK : err_set(e, ERR_NOMEM, "rotate: out of memory");
+    return text_catf(&res->json, e, "\"labels\": {\"left\": \"%s\", \"right\": \"%s\", "
+                     "\"top\": \"%s\", \"bottom\": \"%s\"}", r->edge[IMG_EDGE_LEFT],
+                     r->edge[IMG_EDGE_RIGHT], r->edge[IMG_EDGE_TOP], r->edge[IMG_EDGE_BOTTOM]);
 }
 
 OP_DECLARE(rotate) = {

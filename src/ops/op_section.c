@@ -106,7 +106,7 @@ planar(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
         k += (size_t)snprintf(corners + k, sizeof corners - k, "%s[%.9g, %.9g, %.9g]",
                               i ? ", " : "", V3(info.corner[i]));
     }
-    res->json = op_vol_strf("\"point\": [%.9g, %.9g, %.9g], \"normal\": [%.9g, %.9g, %.9g], "
+    res->json = text_printf("\"point\": [%.9g, %.9g, %.9g], \"normal\": [%.9g, %.9g, %.9g], "
                             "\"org\": [%.9g, %.9g, %.9g], \"ux\": [%.9g, %.9g, %.9g], "
                             "\"uy\": [%.9g, %.9g, %.9g], \"corners\": [%s], "
                             "\"edges\": \"%s%s%s%s\"", V3(pl.p), V3(pl.n), V3(im->org),
@@ -170,7 +170,7 @@ curved(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     if (!rc) {
         op_measure(res, "points", cs->n_points, NULL);
         op_measure(res, "length_mm", cs->length_mm, "mm");
-        res->json = op_vol_strf("\"curve\": true, \"depth_mm\": [%.9g, %.9g], "
+        res->json = text_printf("\"curve\": true, \"depth_mm\": [%.9g, %.9g], "
                                 "\"sweep\": [%.9g, %.9g, %.9g], \"folds\": %s", cs->dmin,
                                 cs->dmax, V3(cs->w), csection_folds(cs) ? "true" : "false");
         rc = res->json ? ERR_OK : err_set(e, ERR_NOMEM, "out of memory");

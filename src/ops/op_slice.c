@@ -6,6 +6,7 @@
 #include "../alg/oslice.h"
 #include "../alg/pctl.h"
 #include "../alg/zoom.h"
+#include "../core/text.h"
 #include "op.h"
 
 static const OpField fields[] = {
@@ -67,25 +68,19 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
         img_free(im);
         im = tmp;
     }
-    const char *fmt = "\"axis\": \"%s\", \"index\": %ld, \"count\": %ld, \"convention\": \"%s\", "
-                      "\"labels\": {\"left\": \"%s\", \"right\": \"%s\", \"top\": \"%s\", "
-                      "\"bottom\": \"%s\"}, \"origin\": [%.9g, %.9g, %.9g], "
-                      "\"ux\": [%.9g, %.9g, %.9g], \"uy\": [%.9g, %.9g, %.9g]";
     const char *axn = oslice_axis_name(ax);
     const char *cvn = conv == OSLICE_RADIOLOGICAL ? "radiological" : "neurological";
-    int n = snprintf(NULL, 0, fmt, axn, index, count, cvn, im->edge[IMG_EDGE_LEFT],
-                     im->edge[IMG_EDGE_RIGHT], im->edge[IMG_EDGE_TOP],
-                     im->edge[IMG_EDGE_BOTTOM], im->org[0], im->org[1], im->org[2],
-                     im->ux[0], im->ux[1], im->ux[2], im->uy[0], im->uy[1], im->uy[2]);
-    res->json = n < 0 ? NULL : malloc((size_t)n + 1);
-    if (!res->json) {
+    if (text_catf(&res->json, e, "\"axis\": \"%s\", \"index\": %ld, \"count\": %ld, "
+                  "\"convention\": \"%s\", \"labels\": {\"left\": \"%s\", \"right\": \"%s\", "
+                  "\"top\": \"%s\", \"bottom\": \"%s\"}, \"origin\": [%.9g, %.9g, %.9g], "
+                  "\"ux\": [%.9g, %.9g, %.9g], \"uy\": [%.9g, %.9g, %.9g]", axn, index, count,
+                  cvn, im->edge[IMG_EDGE_LEFT], im->edge[IMG_EDGE_RIGHT],
+                  im->edge[IMG_EDGE_TOP], im->edge[IMG_EDGE_BOTTOM], im->org[0], im->org[1],
+                  im->org[2], im->ux[0], im->ux[1], im->ux[2], im->uy[0], im->uy[1],
+                  im->uy[2])) {
         img_free(im);
-        return err_set(e, ERR_NOMEM, "out of memory");
+        return e->code;
     }
-    snprintf(res->json, (size_t)n + 1, fmt, axn, index, count, cvn, im->edge[IMG_EDGE_LEFT],
-             im->edge[IMG_EDGE_RIGHT], im->edge[IMG_EDGE_TOP], im->edge[IMG_EDGE_BOTTOM],
-             im->org[0], im->org[1], im->org[2], im->ux[0], im->ux[1], im->ux[2], im->uy[0],
-             im->uy[1], im->uy[2]);
     res->kind = OPR_IMAGE;
     res->img = im;
     res->window[0] = lo;

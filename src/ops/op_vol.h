@@ -5,10 +5,10 @@
 #define ANAMICA_OP_VOL_H
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "../core/text.h"
 #include "op.h"
 
 #define OP_STR_(x) #x
@@ -62,24 +62,6 @@ op_vol_box(const OpArgs *a, const char *name, double lo[3], double hi[3], Err *e
                        s ? s : "");
     }
     return ERR_OK;
-}
-
-/* A new string (free()) made by printf; NULL when memory runs out. */
-static inline char *op_vol_strf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-static inline char *
-op_vol_strf(const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    int n = vsnprintf(NULL, 0, fmt, ap);
-    va_end(ap);
-    char *s = n < 0 ? NULL : malloc((size_t)n + 1);
-    if (s) {
-        va_start(ap, fmt);
-        vsnprintf(s, (size_t)n + 1, fmt, ap);
-        va_end(ap);
-    }
-    return s;
 }
 
 #endif

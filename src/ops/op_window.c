@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "../alg/iwin.h"
+#include "../core/text.h"
 #include "op.h"
 
 static const OpField fields[] = {
@@ -32,11 +33,8 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     res->window[1] = 255;
     snprintf(res->title, sizeof res->title, "window");
     op_measure(res, "kept", (double)kept, "pixels");
-    char buf[160];
-    snprintf(buf, sizeof buf, "\"range\": [%.9g, %.9g], \"outside\": %s", r[0], r[1],
-             outside ? "true" : "false");
-    res->json = strdup(buf);
-    return res->json ? ERR_OK : err_set(e, ERR_NOMEM, "window: out of memory");
+    return text_catf(&res->json, e, "\"range\": [%.9g, %.9g], \"outside\": %s", r[0], r[1],
+                     outside ? "true" : "false");
 }
 
 OP_DECLARE(window) = {

@@ -9,15 +9,7 @@
 #include "io/mha.h"
 #include "fuzz_tmp.h"
 
-int LLVMFuzzerInitialize(int *argc, char ***argv);
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
-
-int
-LLVMFuzzerInitialize(int *argc, char ***argv)
-{
-    fuzz_limit();
-    return 0;
-}
+FUZZ_INIT_LIMIT
 
 int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)

@@ -13,15 +13,7 @@
 
 #define FUZZ_RAW_FLAG 128
 
-int LLVMFuzzerInitialize(int *argc, char ***argv);
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
-
-int
-LLVMFuzzerInitialize(int *argc, char ***argv)
-{
-    fuzz_limit();
-    return 0;
-}
+FUZZ_INIT_LIMIT
 
 int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)

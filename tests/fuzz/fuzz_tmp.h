@@ -34,6 +34,17 @@ fuzz_tmp_write(int slot, const char *suffix, const uint8_t *data, size_t size)
     return p;
 }
 
+/* The libFuzzer entry points: every target defines TestOneInput, and most
+ * Initialize as FUZZ_INIT_LIMIT (the allocation limit alone). */
+int LLVMFuzzerInitialize(int *argc, char ***argv);
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+#define FUZZ_INIT_LIMIT                                                                         \
+    int LLVMFuzzerInitialize(int *argc, char ***argv)                                           \
+    {                                                                                           \
+        fuzz_limit();                                                                           \
+        return 0;                                                                               \
+    }
+
 /* Keep every allocation small so that libFuzzer's RSS limit measures our
  * checks, not the machine: a hostile header must be refused, not served. */
 static inline void
