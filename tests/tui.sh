@@ -82,7 +82,7 @@ check "saved view.png"
 # a job: Gaussian of the focused slice through its form, result window, job list
 keys g
 check "Smoothing"
-keys Right Right Enter
+keys Right Right Right Enter  # sigma: its rule's default, then three steps of 0.5
 check "gaussian of coronal"
 keys F9
 check "done"
@@ -100,7 +100,7 @@ check "Isosurface"
 keys i
 check "Voxel step"
 keys Enter
-check "─ isosurface [0-9]* at [0-9.]*"
+check "─ [0-9]* isosurface at [0-9.]*"
 sleep 0.5
 keys Left
 check "view azimuth -15"
@@ -117,11 +117,13 @@ keys BSpace BSpace BSpace 40 Enter
 check "started: [0-9]* filter gaussian"
 keys F9
 keys x
-check "cancelling [0-9]* filter gaussian"
+# (the threaded filter stops within a poll: "cancelling" may be gone already)
 check "cancelled: [0-9]* filter gaussian"
+check "cancelled \[ *\] .* [0-9]* filter gauss"
 # help and quit
 keys F1
-check "Enter         place a point"
+check "help: joblist keys"
+check "x          job_cancel: cancel the selected job"
 keys q
 sleep 0.5
 if tmux capture-pane -p -t "$S" 2>/dev/null | grep -q "axial"; then
@@ -129,9 +131,10 @@ if tmux capture-pane -p -t "$S" 2>/dev/null | grep -q "axial"; then
 else
     ok
 fi
-grep -q "anamica filter samples/ch2.nii.gz --axis coronal --index 110 --op gaussian --sigma 1.2" \
+F="anamica filter samples/ch2.nii.gz --axis coronal --index 110 --op gaussian --sigma 1.5"
+grep -q "$F -o result1.mha" \
     "$T/journal.txt" && ok || bad "journal lacks the filter command: $(cat "$T/journal.txt")"
-grep -q "anamica slice samples/ch2.nii.gz --axis coronal --index 110 .* -o view.png" \
+grep -q "anamica slice samples/ch2.nii.gz --axis coronal --index 110 -o view.png --window .* --no" \
     "$T/journal.txt" && ok || bad "journal lacks the save command"
 # a second session: points, a distance, an oblique section, a curved section
 tmux kill-session -t "$S" 2>/dev/null
@@ -149,26 +152,26 @@ tmux send-keys -t "$S" -l "$(printf '\033[M >4')"
 sleep 0.4
 check "voxel 79,135,90"
 keys F10 m r
-check "area: place 3 or more points"
+check "measure_area of axial failed: .*at least 3 points, got 2"
 keys S-Down Enter S-Left Enter
 keys F10 m r
 check "area [0-9.]* mm2"
 keys F10 m c
-check "turning-function metric [0-9.]*: \(similar\|different\)"
+check "compare: metric [0-9.]*: \(similar\|different\)"
 keys F10 c o
 check "Oblique section"
-keys Enter
+keys 0,0,1 Enter
 check "─ [0-9]* section"
 keys Tab
 keys F10 c c
 check "Curved section"
 keys Enter
-check "curved section: place 2 or more points\|─ [0-9]* section_curve"
+check "─ [0-9]* section_curve"
 # a volume rendering with a cut-away block
 keys F10 s r
 check "Volume rendering"
 keys Enter
-check "done: rendering surface skin az 0 el 0 ("
+check "done: rendering [0-9]* volume rendering surface skin az 0 el 0 ("
 # progressive refinement: the preview (1/16 of the rays) is shown first, then
 # the full frame of the same view (generation 1)
 pv=$(lineof "$T/ui2.log" "vren wid [0-9]* gen 1 preview 4 shown")
@@ -191,8 +194,8 @@ if waitlog "$T/ui2.log" "vren wid [0-9]* resized"; then ok; else bad "no re-rend
 nsz=$(sed -n 's/.*resized [0-9]*x[0-9]* -> \([0-9]*x[0-9]*\).*/\1/p' "$T/ui2.log" | tail -1)
 if waitlog "$T/ui2.log" "full shown .* $nsz ("; then ok; else bad "no full render at $nsz"; fi
 keys F6
-check "done .* rendering surface skin az 0 el 0 (preview)"
-check "done .* rendering surface skin az 0 el 0  *│"
+check "done .* rendering [0-9]* volume rendering surface skin az 0 el 0 (preview)"
+check "done .* rendering [0-9]* volume rendering surface skin az 0 el 0  *│"
 keys F6
 sleep 1
 # orbiting quickly (four keys at once, while the first jobs still make the
@@ -205,7 +208,7 @@ check "axial 90/180"
 keys F10 s r
 check "Volume rendering"
 tmux send-keys -t "$S" Enter Left Left Left Left
-check "done: rendering surface skin az -60 el 0 ("
+check "done: rendering [0-9]* volume rendering surface skin az -60 el 0 ("
 n=$(grep -c "vren wid [0-9]* gen [1-4] cancel job" "$T/ui3.log")
 [ "$n" = 4 ] && ok || bad "$n of 4 outdated render jobs cancelled: $(grep vren "$T/ui3.log")"
 n=$(grep -c "full shown" "$T/ui3.log")
@@ -213,15 +216,16 @@ grep -q "gen 5 full shown az -60 el 0 " "$T/ui3.log" && [ "$n" = 1 ] && ok \
     || bad "not the last view alone shown in full: $(grep vren "$T/ui3.log")"
 grep -q "gen [1-4] preview .* shown" "$T/ui3.log" && bad "an outdated preview was shown" || ok
 n=$(grep -c "anamica render" "$T/j3.txt")
-grep -q "anamica render samples/ch2.nii.gz --mode surface --preset skin --az -60 --el 0 " \
+grep -q "anamica render samples/ch2.nii.gz --mode surface --preset skin --azimuth -60 --size " \
     "$T/j3.txt" && [ "$n" = 1 ] \
     && ok || bad "journal: not the final render alone: $(cat "$T/j3.txt")"
 screen | grep -q "volume rendering surface skin (preview)" && bad "still marked preview" || ok
 keys F9
 keys F6
-check "done .* rendering surface skin az -60 el 0 (preview)"
-check "done .* rendering surface skin az -60 el 0  *│"
-n=$(screen | grep -c "cancelled .* rendering surface skin az \(0\|-15\|-30\|-45\) el 0 (preview)")
+check "done .* rendering [0-9]* volume rendering surface skin az -60 el 0 (preview)"
+check "done .* rendering [0-9]* volume rendering surface skin az -60 el 0  *│"
+R="rendering [0-9]* volume rendering surface skin"
+n=$(screen | grep -c "cancelled .* $R az \(0\|-15\|-30\|-45\) el 0 (preview)")
 [ "$n" = 4 ] && ok || bad "job list: $n of 4 outdated previews cancelled"; [ "$n" = 4 ] || screen
 screen | grep -q "done .* az \(0\|-15\|-30\|-45\) el 0" \
     && bad "an outdated view's job finished" || ok

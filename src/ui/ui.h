@@ -91,6 +91,7 @@ typedef struct Ui {
     bool picks_has_ras[64];
     int n_picks;
     int n_results;           /* numbering of result windows */
+    int n_frames;            /* numbering of journalled render frames */
     struct VrenBricks *bricks;  /* owned: the renderer's brick grid of vol, made once by the
                                    first rendering job (lent read-only to later ones) */
     int next_wid;

@@ -30,13 +30,16 @@ enum { UI_JOB_IMG = 1, UI_JOB_OP, UI_JOB_ISO, UI_JOB_VREN };
  * values); false when op is not one the viewer runs this way. */
 bool ui_op_generic(Ui *ui, const Op *op, const UiArgs *args);
 /* Runs parsed arguments (taken over) on the focused window's image or volume
- * where they name no input, journals the line, opens the result. */
+ * where they name no input; ui_op_collect journals the line and opens the result. */
 void ui_op_submit(Ui *ui, OpArgs *args);
 /* A finished UI_JOB_OP job: its result to a window or the status line. */
 void ui_op_collect(Ui *ui, Job *j);
 /* Fills a's fields that come from the crosshair or the points placed (OpPick)
  * and that no form gave; w NULL: the focused window. */
 int ui_fill_picks(Ui *ui, UiWin *w, OpArgs *a, Err *e);
+void ui_fill_picks_lax(Ui *ui, UiWin *w, OpArgs *a); /* what it can: a form's first values */
+/* Whether f takes effect with a's values so far (its .when holds). */
+bool ui_field_applies(const OpArgs *a, const OpField *f);
 /* ui_vren.c: render and rehearsal windows; a finished UI_JOB_VREN job. */
 void ui_op_render(Ui *ui, UiWin *w, const UiArgs *a, bool relative);
 void ui_op_render_cut(Ui *ui, UiWin *w, const UiArgs *a);

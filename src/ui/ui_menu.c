@@ -249,31 +249,39 @@ ui_form(Ui *ui, const MenuForm *f, UiArgs *args)
 {
     char val[16][256];
     int n = f->n_fields < 16 ? f->n_fields : 16;
+    const Op *op = op_find(optable_ops[f->op].name);
+    /* point and region fields start from what the run would take: the
+     * crosshair or the points placed (ui_fill_picks), so the form shows it */
+    OpArgs pre;
+    bool have_pre = op != NULL;
+    if (have_pre) {
+        Err e;
+        op_args_init(&pre, op);
+        for (int i = 0; i < args->n; i++) {
+            if (args->value[i][0] && op_args_find(&pre, args->name[i]) >= 0) {
+                op_args_set(&pre, args->name[i], args->value[i], &e);
+            }
+        }
+        ui_fill_picks_lax(ui, NULL, &pre);
+    }
     for (int i = 0; i < n; i++) {
         const MenuField *fl = &f->fields[i];
         const char *v = ui_form_value(fl, args, "");
-        /* point and ROI fields start from what was picked on the image */
-        int cx, cy;
-        UiWin *w = NULL;
-        Img *im = ui_focus_img(ui, &w);
-        img_free(im);
-        if (fl->kind == MENU_FIELD_POINT && !v[0] && w && w->kind == UIW_SLICE
-            && ui_view_cross_px(ui, w, &cx, &cy)) {
-            snprintf(val[i], sizeof val[i], "%d,%d", cx, cy);
-        } else if (fl->kind == MENU_FIELD_POINT && !v[0] && w && w->kind == UIW_IMAGE) {
-            snprintf(val[i], sizeof val[i], "%d,%d", w->cx, w->cy);
-        } else {
-            snprintf(val[i], sizeof val[i], "%s", v);
-        }
+        int k = have_pre ? op_args_find(&pre, fl->name) : -1;
+        const char *picked = k >= 0 && pre.f[k]->pick != OPP_NONE && pre.val[k].set
+                           ? op_str(&pre, fl->name) : NULL;
+        snprintf(val[i], sizeof val[i], "%s", !v[0] && picked ? picked : v);
         if (fl->kind == MENU_FIELD_CHOICE && !val[i][0] && fl->n_choices > 0) {
             snprintf(val[i], sizeof val[i], "%s", fl->choices[0]);
         }
+    }
+    if (have_pre) {
+        op_args_free(&pre);
     }
     int cur = 0, h = n + 6, w = 72;
     w = w > COLS ? COLS : w;
     bool ok = false;
     char bad[ERR_MSG_MAX] = ""; /* a value the table refuses, shown in the form */
-    const Op *op = op_find(optable_ops[f->op].name);
     for (;;) {
         WINDOW *win = newwin(h, w, (LINES - h) / 2, (COLS - w) / 2);
         if (!win) {

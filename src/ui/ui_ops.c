@@ -126,22 +126,6 @@ ui_focus_img(Ui *ui, UiWin **win)
     return NULL;
 }
 
-/* "FILE --axis A --index N" or the window's own source, for the journal. */
-static void
-ui_source(Ui *ui, const UiWin *w, char *buf, size_t len)
-{
-    if (w && w->kind == UIW_SLICE && ui->vol) {
-        int va = oslice_voxel_axis(ui->vol, (OsliceAxis)w->axis);
-        snprintf(buf, len, "%.100s --axis %s --index %ld", ui->path,
-                 oslice_axis_name((OsliceAxis)w->axis),
-                 ui->cross[va]);
-    } else if (w && w->source[0]) {
-        snprintf(buf, len, "%s", w->source);
-    } else {
-        snprintf(buf, len, "IN");
-    }
-}
-
 /* The cursor of the focused window in its image's pixels. */
 static bool
 ui_cursor(Ui *ui, UiWin *w, int *x, int *y)
@@ -247,6 +231,42 @@ ui_op_level(Ui *ui, const UiArgs *a)
     ui_say(ui, "window %s: %.5g .. %.5g", p, lo, hi);
 }
 
+/* The saved view's command line: `anamica slice` of the same source, window
+ * and name, without the orientation letters the view does not draw. */
+static void
+journal_save(Ui *ui, const UiWin *w, double lo, double hi, const char *path)
+{
+    Err e;
+    OpArgs a;
+    const Op *op = op_find("slice");
+    if (!op) {
+        return;
+    }
+    op_args_init(&a, op);
+    char v[80];
+    int rc;
+    if (w->kind == UIW_SLICE && ui->vol) {
+        snprintf(v, sizeof v, "%ld", ui->cross[oslice_voxel_axis(ui->vol, (OsliceAxis)w->axis)]);
+        rc = op_args_pos(&a, ui->path, &e);
+        rc = rc ? rc : op_args_set(&a, "axis", oslice_axis_name((OsliceAxis)w->axis), &e);
+        rc = rc ? rc : op_args_set(&a, "index", v, &e);
+    } else {
+        rc = op_args_pos(&a, w->source[0] ? w->source : "IN", &e);
+    }
+    snprintf(v, sizeof v, "%.17g:%.17g", lo, hi);
+    rc = rc ? rc : op_args_set(&a, "window", v, &e);
+    rc = rc ? rc : op_args_set(&a, "no-labels", "yes", &e);
+    rc = rc ? rc : op_args_set(&a, "output", path, &e);
+    char *line = rc ? NULL : op_format(&a, &e);
+    if (line) {
+        ui_journal(ui, "%s", line);
+    } else {
+        ui_say(ui, "journal: %s", e.msg);
+    }
+    free(line);
+    op_args_free(&a);
+}
+
 static void
 ui_op_save(Ui *ui, const UiArgs *a)
 {
@@ -288,9 +308,7 @@ ui_op_save(Ui *ui, const UiArgs *a)
     Pix *p = pix_from_img(im, lo, hi, &e);
     if (p && out_png_write(path, p, "anamica view (interactive)", &e) == ERR_OK) {
         ui_say(ui, "saved %s", path);
-        char src[160];
-        ui_source(ui, w, src, sizeof src);
-        ui_journal(ui, "anamica slice %s --window %g:%g -o %s", src, lo, hi, path);
+        journal_save(ui, w, lo, hi, path);
     } else {
         ui_say(ui, "%s", e.msg);
     }

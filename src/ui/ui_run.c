@@ -103,17 +103,54 @@ cross_ras(Ui *ui, double ras[3])
     vol_index_to_ras(ui->vol, ijk, ras);
 }
 
+/* Whether field f takes effect with the values of a so far: its .when
+ * ("op=gaussian|invgauss", "rehearse=yes", "curve=no") holds, or names a field
+ * the op lacks (section_curve shares section's list).  A plane section (an op
+ * with a `curve` flag, off) takes no slice points, axis or index: its run
+ * refuses them. */
+bool
+ui_field_applies(const OpArgs *a, const OpField *f)
+{
+    int ci = op_args_find(a, "curve");
+    if (ci >= 0 && a->f[ci]->kind == OPF_FLAG && !op_flag(a, "curve")
+        && (f->kind == OPF_POINTS || !strcmp(f->name, "axis") || !strcmp(f->name, "index"))) {
+        return false;
+    }
+    if (!f->when) {
+        return true;
+    }
+    const char *eq = strchr(f->when, '=');
+    char name[64];
+    snprintf(name, sizeof name, "%.*s", eq ? (int)(eq - f->when) : (int)strlen(f->when),
+             f->when);
+    int i = op_args_find(a, name);
+    if (i < 0) {
+        return true;
+    }
+    const char *want = eq ? eq + 1 : "yes";
+    const char *have = a->f[i]->kind == OPF_FLAG ? (op_flag(a, name) ? "yes" : "no")
+                     : op_str(a, name) ? op_str(a, name) : "";
+    size_t hl = strlen(have);
+    for (const char *p = want; p; p = strchr(p, '|') ? strchr(p, '|') + 1 : NULL) {
+        if (strncmp(p, have, hl) == 0 && (p[hl] == '|' || p[hl] == '\0')) {
+            return true;
+        }
+    }
+    return false;
+}
+
 /* Fills the fields the viewer takes from its crosshair and the points placed,
- * unless a form or preset gave them.  ERR_USAGE saying what to place first. */
-int
-ui_fill_picks(Ui *ui, UiWin *w, OpArgs *a, Err *e)
+ * unless a form or preset gave them (or their .when does not hold).  ERR_USAGE
+ * saying what to place first; lax (a form's first values) fills what it can. */
+static int
+fill_picks(Ui *ui, UiWin *w, OpArgs *a, bool lax, Err *e)
 {
     if (!w) {
         w = (ui->focus >= 0 && ui->focus < ui->n_wins) ? ui->wins[ui->focus] : NULL;
     }
     for (int i = 0; i < a->n; i++) {
         const OpField *f = a->f[i];
-        if (f->pick == OPP_NONE || a->val[i].set) {
+        if (f->pick == OPP_NONE || a->val[i].set || !ui_field_applies(a, f)) {
             continue;
         }
         char buf[4096];
@@ -190,6 +227,9 @@ ui_fill_picks(Ui *ui, UiWin *w, OpArgs *a, Err *e)
         case OPP_PICKS_RAS:
             for (int p = 0; p < ui->n_picks && k + 96 < sizeof buf; p++) {
                 if (!ui->picks_has_ras[p]) {
+                    if (lax) {
+                        break;
+                    }
                     return err_set(e, ERR_USAGE, "%s: point %d has no position in the patient",
                                    a->op->name, p + 1);
                 }
@@ -207,6 +247,9 @@ ui_fill_picks(Ui *ui, UiWin *w, OpArgs *a, Err *e)
             int back = f->pick == OPP_PICK_LAST ? 1 : f->pick == OPP_PICK_BEFORE ? 2 : 3;
             int p = ui->n_picks - back;
             if (p < 0 || !ui->picks_has_ras[p]) {
+                if (lax) {
+                    break;
+                }
                 return err_set(e, ERR_USAGE, "%s: place %d point%s (Enter) on the slices first",
                                a->op->name, back, back > 1 ? "s" : "");
             }
@@ -216,12 +259,18 @@ ui_fill_picks(Ui *ui, UiWin *w, OpArgs *a, Err *e)
         default:
             break;
         }
+        if (need && ui->n_picks < need && lax) {
+            continue;
+        }
         if (need && ui->n_picks < need) {
             return err_set(e, ERR_USAGE, "%s: place %d or more points (Enter) first (--%s)",
                            a->op->name, need, f->name);
         }
         if (buf[0]) {
             int rc = op_args_set(a, f->name, buf, e);
+            if (rc && lax) {
+                continue;
+            }
             if (rc) {
                 return rc;
             }
@@ -229,6 +278,19 @@ ui_fill_picks(Ui *ui, UiWin *w, OpArgs *a, Err *e)
         }
     }
     return ERR_OK;
+}
+
+int
+ui_fill_picks(Ui *ui, UiWin *w, OpArgs *a, Err *e)
+{
+    return fill_picks(ui, w, a, false, e);
+}
+
+void
+ui_fill_picks_lax(Ui *ui, UiWin *w, OpArgs *a)
+{
+    Err e;
+    fill_picks(ui, w, a, true, &e);
 }
 
 /* Gives the job its input from the focused window (and the journal its
@@ -245,7 +307,9 @@ take_input(Ui *ui, UiWin *w, UiOpJob *j, Err *e)
         j->vol = vol_ref(ui->vol);
         j->in.vol = j->vol;
         /* points placed on a slice (section_curve, area): which slice */
-        if (w && w->kind == UIW_SLICE && op_args_find(a, "axis") >= 0 && !op_given(a, "axis")) {
+        int ai = op_args_find(a, "axis");
+        if (w && w->kind == UIW_SLICE && ai >= 0 && !op_given(a, "axis")
+            && ui_field_applies(a, a->f[ai])) {
             char idx[32];
             snprintf(idx, sizeof idx, "%ld",
                      ui->cross[oslice_voxel_axis(ui->vol, (OsliceAxis)w->axis)]);
@@ -391,7 +455,9 @@ ui_op_submit(Ui *ui, OpArgs *args)
     j->num = ++ui->n_results;
     snprintf(j->title, sizeof j->title, "%d %s%s%s%s%.30s", j->num, op->name,
              detail ? " " : "", detail ? detail : "", w ? " of " : "", w ? w->title : "");
-    j->line = line ? strdup(line) : NULL; /* the result takes it to --results */
+    /* journalled when it is done (ui_op_collect): a failed or cancelled job
+     * leaves no line that would fail, or write what nobody saw, on replay */
+    j->line = line ? strdup(line) : NULL;
     Job *job = job_new(j->title, op_job_run, j, op_job_free, op_result_free_ui, &e);
     if (!job) { /* job_new has freed j */
         ui_say(ui, "%s", e.msg);
@@ -403,9 +469,6 @@ ui_op_submit(Ui *ui, OpArgs *args)
         ui_say(ui, "%s", e.msg);
     } else {
         ui_say(ui, "started: %s", job_name(job));
-        if (line) {
-            ui_journal(ui, "%s", line);
-        }
     }
     free(line);
     job_unref(job);
@@ -452,9 +515,11 @@ show_measures(Ui *ui, const UiOpResult *r)
             && m->name[nl - ul - 1] == '_') {
             keep = (int)(nl - ul - 1);
         }
-        k += (size_t)snprintf(ui->status + k, sizeof ui->status - k, "%s %.*s %.2f%s%s",
-                              i ? "," : "", keep, m->name, m->value, m->unit ? " " : "",
-                              m->unit ? m->unit : "");
+        /* a count reads "samples 11", a quantity "distance 10.00 mm" */
+        bool count = !m->unit && m->value == floor(m->value) && fabs(m->value) < 1e15;
+        k += (size_t)snprintf(ui->status + k, sizeof ui->status - k, "%s %.*s %.*f%s%s",
+                              i ? "," : "", keep, m->name, count ? 0 : 2, m->value,
+                              m->unit ? " " : "", m->unit ? m->unit : "");
     }
     if (k >= sizeof ui->status) {
         ui->status[sizeof ui->status - 1] = '\0';
@@ -502,6 +567,9 @@ ui_op_collect(Ui *ui, Job *j)
         return;
     }
     OpResult *res = &r->res;
+    if (r->line) {
+        ui_journal(ui, "%s", r->line);
+    }
     ui_keep_result(ui, r->line, r->source, res);
     const char *title = res->title[0] ? res->title : r->title;
     char t[80];

@@ -252,10 +252,12 @@ journal_frame(Ui *ui, UiWin *w)
         return;
     }
     char o[32];
-    snprintf(o, sizeof o, "render%d.png", w->wid);
+    /* each frame its own name: a replay (and --results) keeps every one */
+    snprintf(o, sizeof o, "render%d.png", ui->n_frames + 1);
     if (op_args_set(&a, "output", o, &e) == ERR_OK) {
         char *line = op_format(&a, &e);
         if (line) {
+            ui->n_frames++;
             ui_journal(ui, "%s", line);
             OpResult shown;
             op_result_init(&shown);
