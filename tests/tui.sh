@@ -271,4 +271,292 @@ pkill -KILL -f "view samples/ch2.nii.gz --graphics none --journal $T/crash.txt"
 sleep 0.3
 grep -q "anamica filter samples/ch2.nii.gz --axis axial --index 90 --op gaussian" "$T/crash.txt" \
     && ok || bad "journal lost its line after a crash: $(cat "$T/crash.txt")"
+# The scripted session (issue 13): every operation with a menu entry, run from
+# its menu or key (and one typed at ':') with --journal and --results; then the
+# journal is replayed in a fresh folder through the command line and what the
+# viewer showed is checked against what the replay writes and prints.
+# (No stacked-volume entry: measure_volume reads contour files, the viewer
+# has no menu item for it.)
+tmux kill-session -t "$S" 2>/dev/null
+J="$T/scripted.txt"
+mkdir "$T/kept"
+tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 \
+    "$VIEW --journal $J --results $T/kept; sleep 30"
+check "axial 90/180"
+# done NAME: the journal has a line for it (an op line is written when its job
+# is done, so this waits for the result); the screen's last message is no
+# proof, a render's re-layout can overwrite it
+done_() { if waitlog "$J" "$1"; then ok; else bad "journal lacks '$1': $(tail -3 "$J")"; fi; }
+# shut: closes the focused window, the result just opened (the viewer holds
+# at most UI_MAX_WINS windows)
+shut() { keys C-w; }
+# a form refuses an out-of-range value with the error in the form, and runs nothing
+keys g
+check "Smoothing"
+keys 1e9 Enter
+check "Smoothing"
+check "│ --sigma '1e9' is out of range: 0 \.\. [0-9e+]* pixels"
+screen | tail -1 | grep -q "started:" && bad "an out-of-range sigma ran" || ok
+# (nor later: the next gaussian is the first result, result1.mha)
+keys BSpace BSpace BSpace 2 Enter
+done_ "filter .* --op gaussian --sigma 2 -o result1.mha"
+# the focused result (1 gaussian) as the input of a typed command
+keys :
+keys "filter --op laplacian --neighbours 8" Enter
+done_ "filter result1.mha .*--op laplacian --neighbours 8 -o result2.mha"
+shut
+keys F2 Tab Tab Tab C-w  # the gaussian: after axial, coronal, sagittal
+check "─ axial .*─ coronal .*─ sagittal [0-9/]* ─*┐$"
+keys F2 F10 i f s l Enter
+done_ "--op lowpass"
+shut
+keys F2 F10 i f e i
+check "Unsharp mask"
+keys Down Right Enter
+done_ "--op invgauss"
+shut
+keys F2 F10 i f e h Enter
+done_ "--op highpass"
+shut
+keys F2 F10 i f e s
+check "Sobel edges"
+keys Right Enter
+done_ "--op sobel --component x"
+shut
+keys F2 F10 i f e l Enter
+done_ "--op laplacian --neighbours 4 -o"
+shut
+keys F2 C-e
+check "Image algebra"
+keys "b = a - gauss(a, 2)" Enter
+done_ "anamica calc a=samples/ch2.nii.gz .*'b = a - gauss(a, 2)'"
+shut
+keys F2 F10 i w
+check "Intensity window"
+keys 20:80 Down Right Enter
+done_ "anamica window .*--range 20:80 --outside"
+shut
+keys F2 F10 i e
+done_ "anamica equalize samples"
+shut
+keys F2 F10 i z
+check "Resample"
+keys 100x80 Enter
+done_ "anamica zoom .*--size 100x80"
+shut
+keys F2 r
+done_ "anamica rotate .*--quarter-turns 1"
+shut
+keys F2 p
+check "Probe"
+keys Enter
+done_ "anamica probe .*--at 90,108 --json"
+# points: P1 at the crosshair, P2 ten pixels right and down
+keys F2 Enter S-Right S-Down Enter
+check "point 2 placed at 100,118"
+keys F10 i r
+check "rect:90,108,100,118"
+keys Enter
+done_ "anamica roi .*rect:90,108,100,118"
+shut
+keys F2 F10 m l
+check "To  *100,118"
+keys Enter
+done_ "anamica profile .*--from 90,108 --to 100,118 --json"
+keys F2 F10 m h Enter
+done_ "anamica hist .*--region rect:90,108,100,118 --json"
+keys F2 F10 m d
+done_ "anamica measure distance .*--json"
+check "measure distance: distance 14.14 mm"
+keys F2 S-Left Enter
+keys F10 m a
+done_ "anamica measure angle .*--json"
+check "measure angle: angle 45.00 degrees"
+keys F2 F10 m r
+done_ "anamica measure area .*'90,108;100,118;90,118' --json"
+keys F2 S-Left S-Left S-Up S-Up Enter
+keys F10 m c
+done_ "anamica compare .*--roi1 rect:90,108,100,118 --roi2 rect:70,98,90,118 --json"
+keys F2 F10 s i
+check "Voxel step"
+keys Down Right Enter
+done_ "anamica iso samples/ch2.nii.gz --step 2 --json"
+keys F2 F10 c o
+check "Oblique section"
+keys 0,0,1 Enter
+done_ "anamica section .*--normal 0,0,1 -o"
+shut
+keys F2 F10 c o Down 10,20,5,0 Enter
+done_ "anamica section .*--angles 10,20,5,0 -o"
+shut
+keys F2 F10 c c
+check "Curved section"
+keys 40 Enter
+done_ "anamica section_curve .*--points '90,108;100,118;90,118;70,98' --depth 40 -o"
+keys F2 F10 s c
+check "Cut-out view"
+keys Enter
+done_ "anamica cutout .*-o result[0-9]*.png"
+shut
+keys F2 s
+check "Save as PNG"
+keys BSpace BSpace BSpace BSpace BSpace BSpace BSpace BSpace "my view.png" Enter
+done_ "anamica slice .*-o 'my view.png'"
+# a render, a cut-away block, then a rehearsal from the skin in front
+keys F2 F10 s r Enter
+done_ "anamica render .*-o render1.png"
+keys c Enter
+done_ "anamica render .*--cut .*-o render"
+keys F2 S-Right S-Right S-Up S-Up S-Up S-Up S-Up S-Up S-Up S-Up Enter
+keys S-Down S-Down S-Down S-Down S-Down S-Down
+keys F10 s h Enter
+done_ "anamica rehearse .*--show-step 1 "
+keys PageDown
+done_ "anamica rehearse .*--show-step 2 "
+# help from the bindings in force: image windows' keys from anamica.menu,
+# not the built-in s (stow) that the script binds to save_png
+keys F2 ?
+check "help: image keys"
+keys F6
+check "  s          save_png: save"
+check "  w W l L    narrower"
+screen | grep -q "stow the focused window" && bad "help lists the rebound built-in s" || ok
+keys F6 C-w F2 q
+sleep 0.5
+# the replay, in a fresh folder, through the command line
+mkdir "$T/replay"
+cp -r samples "$T/replay/"
+cat > "$T/replay.py" <<'PY'
+import json, os, subprocess, sys, zlib
+
+# replay.py JOURNAL RESULTS REPLAYDIR ANAMICA [PNG...]: replays the journal
+# there, then checks what the viewer kept against it (and each PNG against the
+# replay's file of that name).  One line per check: "ok WHAT" or "bad WHAT".
+journal, results, where, anamica = sys.argv[1:5]
+
+
+def png_pixels(path):
+    """(IHDR, PLTE, unfiltered rows) of a PNG: its pixels, not its bytes (tEXt
+    holds the command line)."""
+    d = open(path, 'rb').read()
+    if d[:8] != b'\x89PNG\r\n\x1a\n':
+        raise ValueError('not a PNG')
+    p, ihdr, plte, idat = 8, None, b'', b''
+    while p < len(d):
+        n = int.from_bytes(d[p:p + 4], 'big')
+        t, body = d[p + 4:p + 8], d[p + 8:p + 8 + n]
+        p += 12 + n
+        if t == b'IHDR':
+            ihdr = body
+        elif t == b'PLTE':
+            plte = body
+        elif t == b'IDAT':
+            idat += body
+    w, h = int.from_bytes(ihdr[0:4], 'big'), int.from_bytes(ihdr[4:8], 'big')
+    depth, ctype, interlace = ihdr[8], ihdr[9], ihdr[12]
+    if interlace:
+        raise ValueError('interlaced PNG')
+    ch = {0: 1, 2: 3, 3: 1, 4: 2, 6: 4}[ctype]
+    bpp = max(1, ch * depth // 8)
+    stride = (w * ch * depth + 7) // 8
+    raw = zlib.decompress(idat)
+    out, prev = bytearray(), bytearray(stride)
+    for y in range(h):
+        f, row = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for x in range(stride):
+            a = row[x - bpp] if x >= bpp else 0
+            b, c = prev[x], prev[x - bpp] if x >= bpp else 0
+            if f == 1:
+                row[x] = (row[x] + a) & 255
+            elif f == 2:
+                row[x] = (row[x] + b) & 255
+            elif f == 3:
+                row[x] = (row[x] + (a + b) // 2) & 255
+            elif f == 4:
+                pa, pb, pc = abs(b - c), abs(a - c), abs(a + b - 2 * c)
+                pr = a if pa <= pb and pa <= pc else (b if pb <= pc else c)
+                row[x] = (row[x] + pr) & 255
+        out += row
+        prev = row
+    return ihdr[:13], plte, bytes(out)
+
+
+def say(good, what):
+    print(('ok ' if good else 'bad ') + what)
+
+
+# 1. every line replays (exit 0); its output kept for the numbers
+outs = {}
+for n, line in enumerate(open(journal).read().splitlines(), 1):
+    if not line.startswith('anamica '):
+        say(False, 'journal line %d is not a command: %s' % (n, line))
+        continue
+    r = subprocess.run(['sh', '-c', anamica + line[len('anamica'):]], cwd=where,
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    outs[line] = r.stdout.decode('utf-8', 'replace')
+    say(r.returncode == 0, 'line %d exits %d: %s %s' % (n, r.returncode, line,
+                                                       r.stderr.decode()[-300:]))
+
+# 2. every image the viewer kept equals the replay's: .mha byte for byte,
+# .png pixel for pixel
+for name in sorted(os.listdir(results)):
+    if name == 'measures.txt':
+        continue
+    mine, theirs = os.path.join(results, name), os.path.join(where, name)
+    if not os.path.exists(theirs):
+        say(False, '%s: the replay wrote no such file' % name)
+    elif name.endswith('.png'):
+        a, b = png_pixels(mine), png_pixels(theirs)
+        say(a == b, '%s: pixels %s the replay\'s (IHDR %s / %s)'
+            % (name, 'equal' if a == b else 'differ from', a[0].hex(), b[0].hex()))
+    else:
+        same = open(mine, 'rb').read() == open(theirs, 'rb').read()
+        say(same, '%s: bytes %s the replay\'s' % (name, 'equal' if same else 'differ from'))
+
+for mine in sys.argv[5:]:
+    theirs = os.path.join(where, os.path.basename(mine))
+    same = os.path.exists(theirs) and png_pixels(mine) == png_pixels(theirs)
+    say(same, '%s: pixels %s the replay\'s' % (mine, 'equal' if same else 'differ from'))
+
+# 3. every number the viewer showed equals the replay's JSON.  Integers
+# exactly; other numbers to the digits the JSON carries (it prints %.9g, so
+# the viewer's %.17g value, printed the same way, must read the same).
+mpath = os.path.join(results, 'measures.txt')
+for n, ml in enumerate(open(mpath).read().splitlines() if os.path.exists(mpath) else [], 1):
+    parts = ml.split('\t')
+    line, pairs = parts[0], [p.split('=', 1) for p in parts[1:]]
+    try:
+        j = json.loads(outs.get(line, ''))
+    except ValueError:
+        say(False, 'measures line %d: the replay printed no JSON: %s' % (n, line))
+        continue
+    wrong = []
+    for k, v in pairs:
+        x, y = float(v), j.get(k, 'absent')
+        if y is None or y == 'absent' or isinstance(y, bool):
+            good = y is None and x != x
+        elif x == int(x) and abs(x) < 1e9:
+            good = y == x
+        else:
+            good = float('%.9g' % x) == float('%.9g' % y)
+        if not good:
+            wrong.append('%s=%s (replay %s)' % (k, v, y))
+    say(not wrong and pairs != [], 'measures line %d: %s %s' % (n, line, ' '.join(wrong)))
+PY
+# and the view saved as PNG (no --results name: File > Save writes it itself)
+/usr/bin/python3 "$T/replay.py" "$J" "$T/kept" "$T/replay" "$A" "$T/my view.png" \
+    > "$T/replay.out" 2>&1
+while read -r verdict what; do
+    case $verdict in
+    ok) ok ;;
+    *) bad "replay: $what" ;;
+    esac
+done < "$T/replay.out"
+n=$(grep -c "^ok line" "$T/replay.out")
+[ "$n" -ge 30 ] && ok || bad "only $n journal lines replayed: $(cat "$J")"
+n=$(grep -c "^ok .*\.\(mha\|png\): " "$T/replay.out")
+[ "$n" -ge 20 ] && ok || bad "only $n kept images compared: $(ls "$T/kept")"
+# probe, profile, hist, distance, angle, area, compare, iso
+n=$(grep -c "^ok measures line" "$T/replay.out")
+[ "$n" = 8 ] && ok || bad "$n of 8 measures lines compared"
 echo "$pass passed, $fail failed"

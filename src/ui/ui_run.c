@@ -22,6 +22,7 @@ typedef struct UiOpJob {
     Vol *vol;           /* a reference of its own */
     int num;            /* the result's number (windows are numbered) */
     char *line;         /* its journal line (owned) */
+    bool auto_out;      /* -o resultN.mha is the viewer's choice, not the user's */
     char title[80];
 } UiOpJob;
 
@@ -73,6 +74,17 @@ op_job_run(void **out, void *ctx, Progress *pg, Err *e)
     if (rc) {
         op_result_free_ui(r);
         return rc;
+    }
+    if (j->auto_out && r->res.kind == OPR_IMAGE && r->res.img && r->res.img->nc > 1) {
+        /* a colour picture (cutout) cannot be a volume: the line writes a PNG */
+        char o[32], *line;
+        snprintf(o, sizeof o, "result%d.png", j->num);
+        if (op_args_set(&j->args, "output", o, e) || !(line = op_format(&j->args, e))) {
+            op_result_free_ui(r);
+            return e->code ? e->code : ERR_NOMEM;
+        }
+        free(j->line);
+        j->line = line;
     }
     r->op = j->args.op;
     r->num = j->num;
@@ -435,10 +447,12 @@ ui_op_submit(Ui *ui, OpArgs *args)
         char o[32];
         snprintf(o, sizeof o, "result%d.mha", ui->n_results + 1);
         rc = op_args_set(&j->args, "output", o, &e);
+        j->auto_out = true;
     }
     /* numbers are journalled as JSON: a replay prints them to compare */
-    if (!rc && (op->res == OPR_MEASURES || op->res == OPR_PLOT || op->res == OPR_TEXT)
-        && op_args_find(&j->args, "json") >= 0) {
+    bool mesh_shown = op->res == OPR_MESH && !op_has(&j->args, "output");
+    if (!rc && (op->res == OPR_MEASURES || op->res == OPR_PLOT || op->res == OPR_TEXT
+                || mesh_shown) && op_args_find(&j->args, "json") >= 0) {
         rc = op_args_set(&j->args, "json", "yes", &e);
     }
     if (!rc) {
@@ -514,6 +528,9 @@ show_measures(Ui *ui, const UiOpResult *r)
         if (ul && nl > ul + 1 && strcmp(m->name + nl - ul, m->unit) == 0
             && m->name[nl - ul - 1] == '_') {
             keep = (int)(nl - ul - 1);
+        } else if (m->unit && !strcmp(m->unit, "degrees") && nl > 4
+                   && !strcmp(m->name + nl - 4, "_deg")) {
+            keep = (int)(nl - 4); /* "angle_deg" in degrees reads "angle 45.00 degrees" */
         }
         /* a count reads "samples 11", a quantity "distance 10.00 mm" */
         bool count = !m->unit && m->value == floor(m->value) && fabs(m->value) < 1e15;
