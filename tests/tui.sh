@@ -266,17 +266,21 @@ tmux kill-session -t "$S" 2>/dev/null
 tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$VIEW --journal $T/crash.txt; sleep 30"
 check "axial 90/180"
 keys g Enter
-check "gaussian of axial"
-pkill -KILL -f "view samples/ch2.nii.gz --graphics none --journal $T/crash.txt"
+check "done: [0-9]* filter gaussian of axial"
+# the viewer is the child of the pane's shell: killed by its pid alone
+pp=$(tmux display-message -p -t "$S" '#{pane_pid}')
+vp=$(ps -o pid= --ppid "$pp" | tr -d ' ')
+[ -n "$vp" ] && kill -KILL $vp
 sleep 0.3
+[ -n "$vp" ] && ! kill -0 $vp 2>/dev/null && ok || bad "the viewer ($vp) was not killed"
 grep -q "anamica filter samples/ch2.nii.gz --axis axial --index 90 --op gaussian" "$T/crash.txt" \
     && ok || bad "journal lost its line after a crash: $(cat "$T/crash.txt")"
 # The scripted session (issue 13): every operation with a menu entry, run from
 # its menu or key (and one typed at ':') with --journal and --results; then the
 # journal is replayed in a fresh folder through the command line and what the
 # viewer showed is checked against what the replay writes and prints.
-# (No stacked-volume entry: measure_volume reads contour files, the viewer
-# has no menu item for it.)
+# (No menu entry for the stacked volume, measure_volume, which reads a file of
+# contours: it is typed at ':'.)
 tmux kill-session -t "$S" 2>/dev/null
 J="$T/scripted.txt"
 mkdir "$T/kept"
@@ -377,6 +381,20 @@ done_ "anamica measure area .*'90,108;100,118;90,118' --json"
 keys F2 S-Left S-Left S-Up S-Up Enter
 keys F10 m c
 done_ "anamica compare .*--roi1 rect:90,108,100,118 --roi2 rect:70,98,90,118 --json"
+keys F2 F10 m v
+check "Volume of the voxels"
+keys 40:1000 Enter
+done_ "anamica measure voxels samples/ch2.nii.gz --threshold 40:1000 --json"
+# stacked volume, typed at ':' (no menu entry): a ball of contours on the
+# axial slices, read from a file as the command line reads it
+awk 'BEGIN { pi = atan2(0, -1); printf "{\"axis\": \"z\", \"contours\": [";
+    for (k = 80; k <= 100; k++) { r = sqrt(144 - (k - 90) ^ 2); if (r < 2) continue;
+    printf "%s{\"slice\": %d, \"points\": [", n++ ? ", " : "", k;
+    for (i = 0; i < 12; i++) printf "%s[%.4f, %.4f]", i ? ", " : "", 90 + r * cos(2 * pi * i / 12),
+    108 + r * sin(2 * pi * i / 12); printf "]}" } print "]}" }' > "$T/stack.json"
+keys F2 :
+keys "measure volume --contours stack.json" Enter
+done_ "anamica measure volume samples/ch2.nii.gz --contours stack.json --json"
 keys F2 F10 s i
 check "Voxel step"
 keys Down Right Enter
@@ -425,7 +443,7 @@ keys F6 C-w F2 q
 sleep 0.5
 # the replay, in a fresh folder, through the command line
 mkdir "$T/replay"
-cp -r samples "$T/replay/"
+cp -r samples "$T/stack.json" "$T/replay/"
 cat > "$T/replay.py" <<'PY'
 import json, os, subprocess, sys, zlib
 
@@ -556,7 +574,7 @@ n=$(grep -c "^ok line" "$T/replay.out")
 [ "$n" -ge 30 ] && ok || bad "only $n journal lines replayed: $(cat "$J")"
 n=$(grep -c "^ok .*\.\(mha\|png\): " "$T/replay.out")
 [ "$n" -ge 20 ] && ok || bad "only $n kept images compared: $(ls "$T/kept")"
-# probe, profile, hist, distance, angle, area, compare, iso
+# probe, profile, hist, distance, angle, area, compare, voxels, volume, iso
 n=$(grep -c "^ok measures line" "$T/replay.out")
-[ "$n" = 8 ] && ok || bad "$n of 8 measures lines compared"
+[ "$n" = 10 ] && ok || bad "$n of 10 measures lines compared"
 echo "$pass passed, $fail failed"

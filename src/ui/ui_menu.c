@@ -321,8 +321,18 @@ ui_form(Ui *ui, const MenuForm *f, UiArgs *args)
         if (bad[0]) {
             wattron(win, A_BOLD);
         }
-        mvwprintw(win, n + 2, 2, "%-*.*s", w - 4, w - 4,
-                  bad[0] ? bad : cf && cf->help ? cf->help : "");
+        /* an empty value is the field's default: say which when the table
+         * gives it as a rule ("1; 2 with --op invgauss") */
+        char help[512];
+        const char *rule = NULL;
+        for (int k = 0; op && cf && !val[cur][0] && k < op->n_fields; k++) {
+            if (strcmp(op->fields[k].name, cf->name) == 0) {
+                rule = op->fields[k].rule;
+            }
+        }
+        snprintf(help, sizeof help, "%s%s%s%s", cf && cf->help ? cf->help : "",
+                 rule ? " (empty: " : "", rule ? rule : "", rule ? ")" : "");
+        mvwprintw(win, n + 2, 2, "%-*.*s", w - 4, w - 4, bad[0] ? bad : help);
         wattroff(win, A_BOLD);
         mvwprintw(win, n + 4, 2, "[ Enter: OK ]  [ Esc: cancel ]   up/down: field, left/right: "
                   "change");

@@ -9,7 +9,9 @@
 
 #include "../alg/oslice.h"
 #include "../alg/pctl.h"
+#include "../core/alloc.h"
 #include "../io/meshio.h"
+#include "../io/rfile.h"
 #include "../io/vio.h"
 #include "../show/plot.h"
 #include "../cli/cli.h"
@@ -43,6 +45,9 @@ op_job_free(void *p)
         free(j->line);
         img_free(j->img);
         vol_unref(j->vol);
+        for (int i = 0; i < j->in.n_files; i++) {
+            alloc_free(j->in.files[i].data);
+        }
         free(j);
     }
 }
@@ -417,6 +422,29 @@ load_named(UiOpJob *j, Err *e)
     return ERR_OK;
 }
 
+/* The files of the OPF_INFILE fields given (measure volume --contours): read
+ * here, as the command line reads them, since a run reads no file itself. */
+static int
+load_infiles(UiOpJob *j, Err *e)
+{
+    const OpArgs *a = &j->args;
+    for (int i = 0; i < a->n; i++) {
+        const char *path = a->val[i].has ? a->val[i].text : NULL;
+        if (!(a->f[i]->flags & OPF_INFILE) || !path || j->in.n_files >= OP_MAX_INFILES) {
+            continue;
+        }
+        OpInFile *fl = &j->in.files[j->in.n_files];
+        int rc = rfile_slurp(path, OP_INFILE_MAX, &fl->data, &fl->len, e);
+        if (rc) {
+            return rc;
+        }
+        fl->field = a->f[i]->name;
+        fl->path = path; /* the args live as long as the job */
+        j->in.n_files++;
+    }
+    return ERR_OK;
+}
+
 void
 ui_op_submit(Ui *ui, OpArgs *args)
 {
@@ -457,6 +485,9 @@ ui_op_submit(Ui *ui, OpArgs *args)
     }
     if (!rc) {
         rc = op_args_complete(&j->args, &e);
+    }
+    if (!rc) {
+        rc = load_infiles(j, &e);
     }
     if (rc) {
         ui_say(ui, "%s", e.msg);
