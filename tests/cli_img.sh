@@ -125,7 +125,7 @@ expect 2 "$A" probe $S/CT_small.dcm --at 3 --json
 
 # profile
 expect 0 "$A" profile $S/CT_small.dcm --from 10,64 --to 118,64 --json
-has "$T/out" '"length": 71.438544'
+has "$T/out" '"length": 71.43854'
 has "$T/out" '"samples": 109'
 has "$T/out" '"unit": "mm"'
 expect 0 "$A" profile $S/CT_small.dcm --from -5,64 --to 10,64 --samples 4 --json

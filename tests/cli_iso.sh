@@ -61,7 +61,7 @@ expect 0 "$A" iso "$T/sph.nii" --level 1000 --json
 has "$T/out" '"triangles": 0'
 # no level: the default rule (src/alg iso_level_auto), the one the viewer uses
 expect 0 "$A" iso "$T/sph.nii" --json
-has "$T/out" '"level": -5.00278561,'
+has "$T/out" '"level": -5.0027856'
 has "$T/out" '"closed": true'
 # usage and input errors; values beyond a field's range name the option
 expect 2 "$A" iso "$T/sph.nii" --step 17

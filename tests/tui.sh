@@ -536,9 +536,8 @@ for mine in sys.argv[5:]:
     same = os.path.exists(theirs) and png_pixels(mine) == png_pixels(theirs)
     say(same, '%s: pixels %s the replay\'s' % (mine, 'equal' if same else 'differ from'))
 
-# 3. every number the viewer showed equals the replay's JSON.  Integers
-# exactly; other numbers to the digits the JSON carries (it prints %.9g, so
-# the viewer's %.17g value, printed the same way, must read the same).
+# 3. every number the viewer showed equals the replay's JSON, exactly: both
+# print %.17g, which gives a double back bit for bit.
 mpath = os.path.join(results, 'measures.txt')
 for n, ml in enumerate(open(mpath).read().splitlines() if os.path.exists(mpath) else [], 1):
     parts = ml.split('\t')
@@ -553,10 +552,8 @@ for n, ml in enumerate(open(mpath).read().splitlines() if os.path.exists(mpath) 
         x, y = float(v), j.get(k, 'absent')
         if y is None or y == 'absent' or isinstance(y, bool):
             good = y is None and x != x
-        elif x == int(x) and abs(x) < 1e9:
-            good = y == x
         else:
-            good = float('%.9g' % x) == float('%.9g' % y)
+            good = float(y) == x
         if not good:
             wrong.append('%s=%s (replay %s)' % (k, v, y))
     say(not wrong and pairs != [], 'measures line %d: %s %s' % (n, line, ' '.join(wrong)))

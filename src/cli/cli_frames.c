@@ -235,7 +235,7 @@ cli_emit_frames(const OpArgs *a, const OpResult *res)
         printf("{\"op\": \"%s\"", a->op->name);
         for (int i = 0; i < res->n_m; i++) {
             double v = res->m[i].value;
-            printf(isfinite(v) ? ", \"%s\": %.9g" : ", \"%s\": null", res->m[i].name, v);
+            printf(isfinite(v) ? ", \"%s\": %.17g" : ", \"%s\": null", res->m[i].name, v);
         }
         printf(", \"seconds\": %.9f, \"steps\": [", res->seconds);
         for (int i = 0; i < res->n_frames; i++) {

@@ -64,7 +64,7 @@ json(FILE *fp, const OpArgs *a, const OpResult *res)
     }
     for (int i = 0; i < res->n_m; i++) {
         double v = res->m[i].value;
-        fprintf(fp, isfinite(v) ? ", \"%s\": %.9g" : ", \"%s\": null", res->m[i].name, v);
+        fprintf(fp, isfinite(v) ? ", \"%s\": %.17g" : ", \"%s\": null", res->m[i].name, v);
     }
     int repeat = op_args_find(a, "repeat") >= 0 ? (int)op_int(a, "repeat") : 1;
     fprintf(fp, ", \"threads\": %d, \"repeat\": %d, \"seconds\": %.9f%s%s}\n",

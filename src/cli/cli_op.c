@@ -177,7 +177,7 @@ json_measures(FILE *fp, const OpResult *res, bool comma)
     for (int i = 0; i < res->n_m; i++) {
         double v = res->m[i].value;
         if (isfinite(v)) {
-            fprintf(fp, "%s\"%s\": %.9g", comma || i ? ", " : "", res->m[i].name, v);
+            fprintf(fp, "%s\"%s\": %.17g", comma || i ? ", " : "", res->m[i].name, v);
         } else {
             fprintf(fp, "%s\"%s\": null", comma || i ? ", " : "", res->m[i].name);
         }

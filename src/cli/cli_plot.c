@@ -38,7 +38,8 @@ style_name(int style)
     return style >= 0 && style < PLOT_STYLE_COUNT ? names[style] : "lines";
 }
 
-/* Whole numbers (counts) exactly, the rest to 9 digits. */
+/* Whole numbers (counts) as integers, the rest to 17 digits (a double read back
+ * bit for bit, so a replay compares exactly). */
 static void
 put_num(FILE *fp, double v, bool json)
 {
@@ -47,7 +48,7 @@ put_num(FILE *fp, double v, bool json)
     } else if (v == floor(v) && fabs(v) < 1e15) {
         fprintf(fp, "%.0f", v);
     } else {
-        fprintf(fp, "%.9g", v);
+        fprintf(fp, "%.17g", v);
     }
 }
 

@@ -20,7 +20,7 @@ CLI_COMMAND(view, "the interactive viewer (the TUI) on a scan")
                    "anamica command line, to rerun in batch.  --keymap picks the menu script\n"
                    "(the user's ~/.config/anamica/NAME.menu overrides the shipped one).\n"
                    "--results DIR keeps what each journalled operation showed in DIR, under\n"
-                   "the names its journal line writes (images, renders) or NAME.measures\n"
+                   "the names its journal line writes (images, renders) or in measures.txt\n"
                    "(numbers), to check a replay of the journal against.\n"
                    "F10 opens the menus; ? lists the keys.\n");
             return CLI_OK;
