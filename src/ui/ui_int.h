@@ -41,9 +41,9 @@ void ui_fill_picks_lax(Ui *ui, UiWin *w, OpArgs *a); /* what it can: a form's fi
 /* Whether f takes effect with a's values so far (its .when holds). */
 bool ui_field_applies(const OpArgs *a, const OpField *f);
 /* ui_vren.c: render and rehearsal windows; a finished UI_JOB_VREN job. */
-void ui_op_render(Ui *ui, UiWin *w, const UiArgs *a, bool relative);
-void ui_op_render_cut(Ui *ui, UiWin *w, const UiArgs *a);
-void ui_op_rehearse(Ui *ui, UiWin *w, const UiArgs *a, bool step_only);
+void ui_op_render(Ui *ui, UiWin *w, const OpArgs *a, bool relative);
+void ui_op_render_cut(Ui *ui, UiWin *w, const OpArgs *a);
+void ui_op_rehearse(Ui *ui, UiWin *w, const OpArgs *a, bool step_only);
 void ui_vren_job_done(Ui *ui, Job *j);
 /* A plot window of n points (n + 1 x edges for steps and bars), copied. */
 void ui_plot_window(Ui *ui, const char *title, const double *x, const double *y, int n,

@@ -66,15 +66,6 @@ ui_arg(const UiArgs *a, const char *name, const char *def)
     return def;
 }
 
-static double
-ui_arg_num(const UiArgs *a, const char *name, double def)
-{
-    const char *v = ui_arg(a, name, NULL);
-    char *end;
-    double x = v ? strtod(v, &end) : def;
-    return (v && *end == '\0' && isfinite(x)) ? x : def;
-}
-
 void
 ui_journal(Ui *ui, const char *fmt, ...)
 {
@@ -201,18 +192,18 @@ ui_plot_window(Ui *ui, const char *title, const double *x, const double *y, int 
 }
 
 static void
-ui_op_level(Ui *ui, const UiArgs *a)
+ui_op_level(Ui *ui, const OpArgs *a)
 {
     Err e;
-    const char *p = ui_arg(a, "preset", "auto");
+    const char *p = op_str(a, "preset");
     double lo = ui->lo, hi = ui->hi;
     if (strcmp(p, "auto") == 0) {
         if (ui->vol) {
             pctl_vol(ui->vol, 0.5, 99.5, &lo, &hi, &e);
         }
     } else if (strcmp(p, "custom") == 0) {
-        lo = ui_arg_num(a, "lo", lo);
-        hi = ui_arg_num(a, "hi", hi);
+        lo = op_has(a, "lo") ? op_num(a, "lo") : lo;
+        hi = op_has(a, "hi") ? op_num(a, "hi") : hi;
     } else {
         iwin_preset(p, &lo, &hi);
     }
@@ -268,7 +259,7 @@ journal_save(Ui *ui, const UiWin *w, double lo, double hi, const char *path)
 }
 
 static void
-ui_op_save(Ui *ui, const UiArgs *a)
+ui_op_save(Ui *ui, const OpArgs *a)
 {
     Err e;
     UiWin *w;
@@ -288,7 +279,7 @@ ui_op_save(Ui *ui, const UiArgs *a)
             ui_say(ui, "%s", e.msg);
             return;
         }
-        const char *path = ui_arg(a, "output", "view.png");
+        const char *path = op_str(a, "output");
         Pix *p = pix_from_img(im, 0, 255, &e);
         if (p && out_png_write(path, p, "anamica view (interactive)", &e) == ERR_OK) {
             ui_say(ui, "saved %s", path);
@@ -303,7 +294,7 @@ ui_op_save(Ui *ui, const UiArgs *a)
         ui_say(ui, "save: focus an image or slice window first");
         return;
     }
-    const char *path = ui_arg(a, "output", "view.png");
+    const char *path = op_str(a, "output");
     double lo = w->kind == UIW_SLICE ? ui->lo : w->lo, hi = w->kind == UIW_SLICE ? ui->hi : w->hi;
     Pix *p = pix_from_img(im, lo, hi, &e);
     if (p && out_png_write(path, p, "anamica view (interactive)", &e) == ERR_OK) {
@@ -352,6 +343,10 @@ ui_op_job_cancel(Ui *ui, bool all)
     ui_say(ui, "no running job to cancel");
 }
 
+/* The viewer's own actions, their values read through the table (defaults,
+ * ranges: a preset or form value the table refuses is said, not run). */
+static void ui_action(Ui *ui, const char *name, UiWin *w, const OpArgs *oa);
+
 void
 ui_op_run(Ui *ui, int op, UiArgs *args)
 {
@@ -369,26 +364,43 @@ ui_op_run(Ui *ui, int op, UiArgs *args)
     if (!mine && ui_op_generic(ui, op_find(name), args)) {
         return;
     }
+    OpArgs oa;
+    op_args_init(&oa, op_find(name));
+    for (int i = 0; i < args->n; i++) {
+        Err e;
+        if (args->value[i][0] && op_args_find(&oa, args->name[i]) >= 0
+            && op_args_set(&oa, args->name[i], args->value[i], &e)) {
+            ui_say(ui, "%s: %s", name, e.msg);
+            op_args_free(&oa);
+            return;
+        }
+    }
+    ui_action(ui, name, w, &oa);
+    op_args_free(&oa);
+}
+
+static void
+ui_action(Ui *ui, const char *name, UiWin *w, const OpArgs *oa)
+{
     if (strcmp(name, "quit") == 0) {
         ui->quit = true;
     } else if (strcmp(name, "open") == 0) {
-        const char *f = ui_arg(args, "file", NULL);
+        const char *f = op_str(oa, "file");
         if (f && ui_open(ui, f) == ERR_OK) {
             ui_journal(ui, "anamica info %s", f);
         }
     } else if (strcmp(name, "save_png") == 0) {
-        ui_op_save(ui, args);
+        ui_op_save(ui, oa);
     } else if (strcmp(name, "slice") == 0) {
-        OsliceAxis ax = oslice_axis_from_name(ui_arg(args, "axis", "axial"));
+        OsliceAxis ax = oslice_axis_from_name(op_str(oa, "axis"));
         for (int i = 0; i < ui->n_wins && ax != OSLICE_COUNT; i++) {
             if (ui->wins[i]->kind == UIW_SLICE && ui->wins[i]->axis == (int)ax) {
                 ui->wins[i]->stowed = false;
                 ui->focus = i;
                 ui->relayout = true;
-                const char *idx = ui_arg(args, "index", NULL);
-                if (idx && ui->vol) {
+                if (op_has(oa, "index") && ui->vol) {
                     int va = oslice_voxel_axis(ui->vol, ax);
-                    long k = atol(idx);
+                    long k = op_int(oa, "index");
                     if (k >= 0 && k < (long)ui->vol->dim[va]) {
                         ui->cross[va] = k;
                     }
@@ -397,11 +409,11 @@ ui_op_run(Ui *ui, int op, UiArgs *args)
         }
     } else if (strcmp(name, "slice_step") == 0) {
         if (w) {
-            ui_cross_move(ui, w, 0, 0, (int)ui_arg_num(args, "by", 1));
+            ui_cross_move(ui, w, 0, 0, (int)op_int(oa, "by"));
         }
     } else if (strcmp(name, "move") == 0) {
-        const char *d = ui_arg(args, "dir", "right");
-        int s = strcmp(ui_arg(args, "big", "no"), "yes") == 0 ? 10 : 1;
+        const char *d = op_str(oa, "dir");
+        int s = op_flag(oa, "big") ? 10 : 1;
         int dx = d[0] == 'l' ? -s : d[0] == 'r' ? s : 0;
         int dy = d[0] == 'u' ? -s : d[0] == 'd' ? s : 0;
         if (w && w->kind == UIW_SLICE) {
@@ -434,16 +446,16 @@ ui_op_run(Ui *ui, int op, UiArgs *args)
         }
         ui_say(ui, "%d point%s placed", ui->n_picks, ui->n_picks == 1 ? "" : "s");
     } else if (strcmp(name, "level") == 0) {
-        ui_op_level(ui, args);
+        ui_op_level(ui, oa);
     } else if (strcmp(name, "rehearse") == 0 || strcmp(name, "rehearse_step") == 0) {
-        ui_op_rehearse(ui, w, args, strcmp(name, "rehearse_step") == 0);
+        ui_op_rehearse(ui, w, oa, strcmp(name, "rehearse_step") == 0);
     } else if (strcmp(name, "render_cut") == 0) {
-        ui_op_render_cut(ui, w, args);
+        ui_op_render_cut(ui, w, oa);
     } else if (strcmp(name, "render") == 0 || strcmp(name, "orbit") == 0) {
-        ui_op_render(ui, w, args, strcmp(name, "orbit") == 0);
+        ui_op_render(ui, w, oa, strcmp(name, "orbit") == 0);
     } else if (strcmp(name, "view_zoom") == 0 && w
                && (w->kind == UIW_SURFACE || w->kind == UIW_RENDER)) {
-        w->zoom *= ui_arg_num(args, "factor", 2);
+        w->zoom *= op_num(oa, "factor");
         w->dirty = true;
         ui_say(ui, "zoom %.3g", w->zoom);
         if (w->kind == UIW_RENDER) {

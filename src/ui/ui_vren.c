@@ -343,21 +343,16 @@ ui_vren_job_done(Ui *ui, Job *j)
 
 /* ---- the operations ---- */
 
-/* Arguments of op from the item's presets and form (and the points placed). */
+/* The operation's arguments as the viewer runs it: oa's (the item's presets
+ * and form, checked by the table), the scan, the points placed. */
 static int
-op_args_from(Ui *ui, const char *op, const UiArgs *ua, OpArgs *a, Err *e)
+args_for(Ui *ui, const OpArgs *oa, OpArgs *a, Err *e)
 {
-    op_args_init(a, op_find(op));
-    for (int i = 0; i < ua->n; i++) {
-        if (ua->value[i][0] && op_args_find(a, ua->name[i]) >= 0) {
-            int rc = op_args_set(a, ua->name[i], ua->value[i], e);
-            if (rc) {
-                op_args_free(a);
-                return rc;
-            }
-        }
+    int rc = op_args_copy(a, oa, e);
+    if (rc) {
+        return rc;
     }
-    int rc = op_args_pos(a, ui->path, e);
+    rc = op_args_pos(a, ui->path, e);
     rc = rc ? rc : ui_fill_picks(ui, NULL, a, e);
     if (rc) {
         op_args_free(a);
@@ -393,7 +388,7 @@ render_window(Ui *ui, const char *title, OpArgs *a, RenderJob *rj)
 }
 
 static void
-op_rehearse_new(Ui *ui, const UiArgs *ua)
+op_rehearse_new(Ui *ui, const OpArgs *oa)
 {
     Err e;
     err_clear(&e);
@@ -404,7 +399,7 @@ op_rehearse_new(Ui *ui, const UiArgs *ua)
         ui_say(ui, "rehearsal: no scan loaded");
         return;
     }
-    if (op_args_from(ui, "rehearse", ua, &a, &e)) {
+    if (args_for(ui, oa, &a, &e)) {
         free(rj);
         ui_say(ui, "rehearsal: place the entry point on the skin (Enter), then move the "
                "crosshair to the target (%s)", e.msg);
@@ -451,7 +446,7 @@ op_rehearse_new(Ui *ui, const UiArgs *ua)
 }
 
 void
-ui_op_rehearse(Ui *ui, UiWin *w, const UiArgs *a, bool step_only)
+ui_op_rehearse(Ui *ui, UiWin *w, const OpArgs *a, bool step_only)
 {
     if (!step_only) {
         op_rehearse_new(ui, a);
@@ -461,8 +456,7 @@ ui_op_rehearse(Ui *ui, UiWin *w, const UiArgs *a, bool step_only)
         ui_say(ui, "rehearsal: focus a rehearsal window (Surface > Surgery rehearsal)");
         return;
     }
-    const char *by = ui_arg(a, "by", "1");
-    int s = w->step + atoi(by);
+    int s = w->step + (int)op_int(a, "by");
     w->step = s < 1 ? 1 : (s > w->n_steps ? w->n_steps : s);
     ui_say(ui, "rehearsal step %d of %d: %.1f mm below the entry", w->step, w->n_steps,
            rehearse_depth(w->plan, w->step));
@@ -470,13 +464,13 @@ ui_op_rehearse(Ui *ui, UiWin *w, const UiArgs *a, bool step_only)
 }
 
 void
-ui_op_render_cut(Ui *ui, UiWin *w, const UiArgs *a)
+ui_op_render_cut(Ui *ui, UiWin *w, const OpArgs *a)
 {
     if (!w || w->kind != UIW_RENDER || !ui->vol) {
         ui_say(ui, "cut-away: focus a volume rendering window (Surface > Volume rendering)");
         return;
     }
-    const char *box = ui_arg(a, "box", NULL);
+    const char *box = op_str(a, "box");
     if (box && strcmp(box, "none") == 0) {
         w->n_cuts = 0;
     } else if (w->n_cuts < 8) {
@@ -504,9 +498,9 @@ ui_op_render_cut(Ui *ui, UiWin *w, const UiArgs *a)
 }
 
 void
-ui_op_render(Ui *ui, UiWin *w, const UiArgs *ua, bool relative)
+ui_op_render(Ui *ui, UiWin *w, const OpArgs *ua, bool relative)
 {
-    if (ui_arg(ua, "mode", NULL) || !w || (w->kind != UIW_SURFACE && w->kind != UIW_RENDER)) {
+    if (op_given(ua, "mode") || !w || (w->kind != UIW_SURFACE && w->kind != UIW_RENDER)) {
         if (relative) {
             ui_say(ui, "orbit: focus a surface or rendering window");
             return;
@@ -520,9 +514,14 @@ ui_op_render(Ui *ui, UiWin *w, const UiArgs *ua, bool relative)
             ui_say(ui, "render: no scan loaded");
             return;
         }
-        if (op_args_from(ui, "render", ua, &a, &e)
-            || (op_render_setup(rj, &a, ui->vol, ui_threads(), &e) && (op_args_free(&a), 1))) {
+        if (args_for(ui, ua, &a, &e)) {
             ui_say(ui, "render: %s", e.msg);
+            free(rj);
+            return;
+        }
+        if (op_render_setup(rj, &a, ui->vol, ui_threads(), &e)) {
+            ui_say(ui, "render: %s", e.msg);
+            op_args_free(&a);
             free(rj);
             return;
         }
@@ -538,23 +537,15 @@ ui_op_render(Ui *ui, UiWin *w, const UiArgs *ua, bool relative)
         return;
     }
     if (relative) {
-        w->az += atof(ui_arg(ua, "by-az", "0"));
-        w->el += atof(ui_arg(ua, "by-el", "0"));
+        w->az += op_num(ua, "by-az");
+        w->el += op_num(ua, "by-el");
         w->el = w->el > 90 ? 90 : (w->el < -90 ? -90 : w->el);
         w->az = fmod(w->az + 540.0, 360.0) - 180.0;
     } else {
         /* the form's side and angles, as render --view --azimuth --elevation */
-        const char *v = ui_arg(ua, "view", "front");
-        int k = 0;
-        for (const char *p = VIEW_SIDES; p; p = strchr(p, '|') ? strchr(p, '|') + 1 : NULL) {
-            if (strncmp(p, v, strlen(v)) == 0 && (p[strlen(v)] == '|' || !p[strlen(v)])) {
-                break;
-            }
-            k++;
-        }
-        view_side(k, &w->az, &w->el);
-        w->az += atof(ui_arg(ua, "azimuth", "0"));
-        w->el += atof(ui_arg(ua, "elevation", "0"));
+        view_side(op_choice(ua, "view"), &w->az, &w->el);
+        w->az += op_num(ua, "azimuth");
+        w->el += op_num(ua, "elevation");
         w->el = w->el > 90 ? 90 : (w->el < -90 ? -90 : w->el);
     }
     w->dirty = true;
