@@ -662,6 +662,19 @@ ui_op_collect(Ui *ui, Job *j)
             ui_say(ui, "%s: %zu triangles written to %s", job_name(j), res->mesh.n_tri,
                    r->source);
         }
+    } else if (res->kind == OPR_FRAMES && res->n_frames > 0 && res->frames[0].img) {
+        /* an animation (a rehearsal typed at ':'): its last frame, the deepest */
+        UiWin *w = ui_win_add(ui, UIW_IMAGE, t);
+        if (w) {
+            OpFrame *f = &res->frames[res->n_frames - 1];
+            w->img = f->img;
+            f->img = NULL;
+            w->lo = 0;
+            w->hi = 255;
+            w->cx = w->img->w / 2;
+            w->cy = w->img->h / 2;
+        }
+        show_measures(ui, r);
     } else if (res->kind == OPR_MESH) {
         UiWin *w = ui_win_add(ui, UIW_SURFACE, t);
         Mesh *m = w ? malloc(sizeof *m) : NULL;
