@@ -79,12 +79,12 @@ $(BUILD)/tests/groups.inc: $(TEST_SRC) Makefile
 	@mkdir -p $(dir $@)
 	@printf '%s\n' $(foreach g,$(TEST_GROUPS),'T_GROUP($(g))') > $@.tmp && mv $@.tmp $@
 
-# The command table comes from the CLI_COMMAND(name, "summary") lines.
+# The command handlers come from the CLI_COMMAND(name) lines.
 # Both lists are made on every run and replaced only when they change, so a
 # deleted source leaves no stale entry behind.
 $(BUILD)/cli/cli_cmds.inc: FORCE
 	@mkdir -p $(dir $@)
-	@sed -n 's/^CLI_COMMAND(\([a-z_0-9]*\), *\(".*"\))$$/CLI_CMD(\1, \2)/p' \
+	@sed -n 's/^CLI_COMMAND(\([a-z_0-9]*\))$$/CLI_CMD(\1)/p' \
 	    $(filter src/cli/cmd_%.c,$(CLI_SRC)) > $@.tmp
 	@cmp -s $@.tmp $@ && rm -f $@.tmp || mv $@.tmp $@
 

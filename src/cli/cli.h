@@ -15,21 +15,21 @@
 #include "../core/text.h"
 #include "../core/vol.h"
 #include "../io/vio.h"
+#include "../ops/op.h"
 
 enum { CLI_OK = 0, CLI_ERROR = 1, CLI_USAGE = 2 };
 
-/* Defines a subcommand: `CLI_COMMAND(info, "one-line summary") { ... }` in
- * src/cli/cmd_info.c.  The Makefile collects these lines into the command
- * table (build/.../cli_cmds.inc), so adding a command edits no shared file.
- * The summary must be a plain string literal on the same line. */
-#define CLI_COMMAND(name, summary)                                              \
-    int cmd_##name(int argc, char **argv);                                      \
-    int cmd_##name(int argc, char **argv)
+/* The handler of a command of the command line itself (OP_CMD in the table,
+ * src/ops/op_commands.c): `CLI_COMMAND(view) { ... }` in src/cli/cmd_view.c
+ * gets the arguments the table parsed.  The Makefile collects these lines
+ * into cli_cmds (build/.../cli_cmds.inc). */
+#define CLI_COMMAND(name)                                                       \
+    int cmd_##name(const OpArgs *a);                                            \
+    int cmd_##name(const OpArgs *a)
 
 typedef struct CliCmd {
     const char *name;
-    int (*run)(int argc, char **argv);
-    const char *summary;
+    int (*run)(const OpArgs *a);
 } CliCmd;
 
 extern const CliCmd cli_cmds[];

@@ -29,28 +29,11 @@ demo_fit(const Img *im, int w, int h, Err *e)
     return o;
 }
 
-CLI_COMMAND(demo, "slices of the bundled sample, written as PNG and shown inline")
+CLI_COMMAND(demo)
 {
-    const char *file = "samples/ch2.nii.gz", *dir = "build/demo", *v;
-    bool force_text = false;
-    for (int i = 1; i < argc; i++) {
-        if (cli_is_help(argv[i])) {
-            printf("usage: anamica demo [FILE] [--out DIR] [--text]\n\n"
-                   "Writes DIR/axial.png, coronal.png and sagittal.png (default DIR:\n"
-                   "build/demo) from FILE (default samples/ch2.nii.gz) and shows them in\n"
-                   "the terminal: sixel when it can draw it, else character cells (--text\n"
-                   "forces those).\n");
-            return CLI_OK;
-        } else if (cli_opt(argv, argc, &i, "--out", &v)) {
-            dir = v ? v : dir;
-        } else if (cli_flag(argv, &i, "--text")) {
-            force_text = true;
-        } else if (argv[i][0] == '-' && argv[i][1]) {
-            return cli_usage("demo", "unknown option '%s'", argv[i]);
-        } else {
-            file = argv[i];
-        }
-    }
+    const char *file = a->n_pos > 0 ? a->pos[0] : "samples/ch2.nii.gz";
+    const char *dir = op_str(a, "out");
+    bool force_text = op_flag(a, "text");
     CliInput in;
     memset(&in, 0, sizeof in);
     in.paths[0] = file;
@@ -77,18 +60,18 @@ CLI_COMMAND(demo, "slices of the bundled sample, written as PNG and shown inline
            vol->spacing[1], vol->spacing[2], codes);
     printf("terminal: %dx%d cells, %dx%d pixels, %s\n", tc.cols, tc.rows, tc.px_w, tc.px_h,
            tc.sixel && !force_text ? "sixel" : "no sixel: character cells");
-    for (int a = 0; a < OSLICE_COUNT && rc == CLI_OK; a++) {
+    for (int ax = 0; ax < OSLICE_COUNT && rc == CLI_OK; ax++) {
         Img *im = NULL, *sq = NULL, *fit = NULL;
-        long idx = oslice_count(vol, (OsliceAxis)a) / 2;
-        if (oslice_extract(&im, vol, (OsliceAxis)a, idx, OSLICE_RADIOLOGICAL, &e)
+        long idx = oslice_count(vol, (OsliceAxis)ax) / 2;
+        if (oslice_extract(&im, vol, (OsliceAxis)ax, idx, OSLICE_RADIOLOGICAL, &e)
             || zoom_square_pixels(&sq, im, &e)) {
             rc = cli_fail(&e);
         } else {
             char path[1100];
-            snprintf(path, sizeof path, "%s/%s.png", dir, oslice_axis_name((OsliceAxis)a));
+            snprintf(path, sizeof path, "%s/%s.png", dir, oslice_axis_name((OsliceAxis)ax));
             rc = cli_img_write(path, sq, lo, hi, true);
             printf("\n%s slice %ld (left %s, right %s, top %s, bottom %s): %s\n",
-                   oslice_axis_name((OsliceAxis)a), idx, sq->edge[IMG_EDGE_LEFT],
+                   oslice_axis_name((OsliceAxis)ax), idx, sq->edge[IMG_EDGE_LEFT],
                    sq->edge[IMG_EDGE_RIGHT], sq->edge[IMG_EDGE_TOP], sq->edge[IMG_EDGE_BOTTOM],
                    path);
             fflush(stdout);

@@ -120,6 +120,8 @@ enum {
     OP_OUT = 1u << 6,    /* takes -o/--output OUT */
     OP_OUT_REQ = 1u << 7,/* ... and needs it (or --json) */
     OP_SUBCMD = 1u << 8, /* "measure_area" is spelled `measure area` */
+    OP_CMD = 1u << 11,   /* a command of the command line itself (view, demo, ...): no run,
+                          * no shared fields; its handler is src/cli/cmd_NAME.c */
     OP_POS_OUT = 1u << 10, /* the last of max_pos arguments is -o OUT (convert IN OUT) */
     OP_IN2 = 1u << 9,    /* OPI_IMAGE: a second image in imgs[0]: IN2, or IN1 at --index2 */
 };

@@ -65,7 +65,7 @@ void
 op_groups_add(OpArgs *a)
 {
     const Op *op = a->op;
-    if (op->flags & OP_UI) {
+    if (op->flags & (OP_UI | OP_CMD)) {
         return;
     }
     if (op->flags & (OP_OUT | OP_OUT_REQ)) {

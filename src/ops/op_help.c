@@ -284,7 +284,7 @@ op_completion(FILE *fp, const char *shell, Err *e)
             fprintf(fp, "%s ", name);
         }
     }
-    fprintf(fp, "view ops completion check_menu help\" -- \"$cur\") $(compgen -f -- \"$cur\"))\n"
+    fprintf(fp, "help\" -- \"$cur\") $(compgen -f -- \"$cur\"))\n"
             "        return\n    fi\n    local opts= vals=\n    case \"$cmd\" in\n");
     /* the commands with sub-commands first: `measure area` */
     for (int i = 0; i < op_table_n; i++) {
