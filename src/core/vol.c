@@ -1,6 +1,7 @@
 #include "vol.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -116,6 +117,8 @@ vol_new_like(const Vol *like, VolType t, Err *e)
         v->xform = like->xform;
         v->slope = like->slope;
         v->inter = like->inter;
+        /* a result keeps its source's unknown spacing: it is still no length */
+        memcpy(v->spacing_unknown, like->spacing_unknown, sizeof v->spacing_unknown);
     }
     return v;
 }
@@ -155,13 +158,34 @@ vol_bytes(const Vol *v)
     return vol_count(v) * vol_type_size(v->type);
 }
 
+/* The length of column c, scaled first so that 1e200 mm stays 1e200 (the
+ * plain sum of squares overflows to inf and the message would say "inf"). */
+static double
+vol_col_norm(const Mat4 *m, int c)
+{
+    double big = 0;
+    for (int r = 0; r < 3; r++) {
+        double a = fabs(m->m[r][c]);
+        big = a > big || isnan(a) ? a : big;
+    }
+    if (!(big > 0) || !isfinite(big)) {
+        return big;
+    }
+    double s = 0;
+    for (int r = 0; r < 3; r++) {
+        double x = m->m[r][c] / big;
+        s += x * x;
+    }
+    return big * sqrt(s);
+}
+
 void
 vol_geometry_set(Vol *v, const Mat4 *ijk_to_ras, VolXform src)
 {
     v->ijk_to_ras = *ijk_to_ras;
     v->xform = src;
     for (int c = 0; c < 3; c++) {
-        v->spacing[c] = mat4_col_norm(ijk_to_ras, c);
+        v->spacing[c] = vol_col_norm(ijk_to_ras, c);
     }
 }
 
@@ -293,4 +317,106 @@ void
 vol_index_to_ras(const Vol *v, const double ijk[3], double ras[3])
 {
     mat4_apply(ras, &v->ijk_to_ras, ijk);
+}
+
+int
+vol_check(const Vol *v, const char *what, Err *e)
+{
+    static const char axis[] = "xyz";
+    if (!what) {
+        what = "volume";
+    }
+    int64_t d[3] = { (int64_t)v->dim[0], (int64_t)v->dim[1], (int64_t)v->dim[2] };
+    for (int i = 0; i < 3; i++) {
+        d[i] = v->dim[i] > VOL_DIM_MAX ? VOL_DIM_MAX + 1 : d[i];
+    }
+    int rc = vol_dims_check(d, v->type, what, e);
+    if (rc) {
+        return rc;
+    }
+    if (!v->data) {
+        return err_set(e, ERR_FORMAT, "%s: the volume has no samples", what);
+    }
+    for (int c = 0; c < 3; c++) {
+        double s = v->spacing[c];
+        if (!(s >= VOL_SPACING_MIN && s <= VOL_SPACING_MAX)) {
+            return err_set(e, ERR_RANGE, "%s: voxel spacing %g mm is out of range "
+                           "%g .. %g (%c axis)", what, s, VOL_SPACING_MIN, VOL_SPACING_MAX,
+                           axis[c]);
+        }
+    }
+    const double (*m)[4] = v->ijk_to_ras.m;
+    for (int r = 0; r < 4; r++) {
+        for (int c = 0; c < 4; c++) {
+            if (!isfinite(m[r][c])) {
+                return err_set(e, ERR_RANGE, "%s: the index-to-patient matrix holds %g "
+                               "(row %d, column %d)", what, m[r][c], r + 1, c + 1);
+            }
+        }
+    }
+    /* Independent columns: the determinant against the product of the column
+     * lengths is the volume of the unit cell over that of a box, 1 for
+     * orthogonal axes and 0 for a flat cell. */
+    double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+               - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+               + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    double box = v->spacing[0] * v->spacing[1] * v->spacing[2];
+    if (!(fabs(det) > 1e-6 * box)) {
+        return err_set(e, ERR_RANGE, "%s: the index-to-patient matrix is singular "
+                       "(determinant %g mm3 for a %g mm3 voxel)", what, det, box);
+    }
+    if (m[3][0] != 0 || m[3][1] != 0 || m[3][2] != 0 || m[3][3] != 1) {
+        return err_set(e, ERR_RANGE, "%s: the index-to-patient matrix is not affine (last "
+                       "row %g %g %g %g)", what, m[3][0], m[3][1], m[3][2], m[3][3]);
+    }
+    return ERR_OK;
+}
+
+bool
+vol_spacing_known(const Vol *v)
+{
+    return v->spacing_unknown[0] == '\0';
+}
+
+int
+vol_mm_check(const Vol *v, const char *what, Err *e)
+{
+    if (vol_spacing_known(v)) {
+        return ERR_OK;
+    }
+    return err_set(e, ERR_UNSUPPORTED, "%s needs the voxel size in mm, and this volume's is "
+                   "unknown (%s)", what ? what : "a measure in mm", v->spacing_unknown);
+}
+
+static void
+vol_vappend(char *buf, size_t size, const char *fmt, va_list ap)
+{
+    size_t n = strlen(buf);
+    if (n && n + 2 < size) {
+        memcpy(buf + n, "; ", 3);
+        n += 2;
+    }
+    if (n + 1 < size) {
+        vsnprintf(buf + n, size - n, fmt, ap);
+    }
+}
+
+void
+vol_spacing_unknown_set(Vol *v, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vol_vappend(v->spacing_unknown, sizeof v->spacing_unknown, fmt, ap);
+    va_end(ap);
+    vol_warn(v, "voxel size unknown (%s); shown as 1 mm, measures in mm refused",
+             v->spacing_unknown);
+}
+
+void
+vol_warn(Vol *v, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vol_vappend(v->warn, sizeof v->warn, fmt, ap);
+    va_end(ap);
 }

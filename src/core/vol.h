@@ -19,6 +19,7 @@
 #define ANAMICA_VOL_H
 
 #include <stdatomic.h>
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -52,6 +53,12 @@ typedef enum {
  * 65535 rows), small enough that index arithmetic in int never overflows. */
 #define VOL_DIM_MAX 65535
 
+/* Bounds of a usable voxel size, mm: a nanometre to a kilometre.  Beyond
+ * them the step arithmetic of renderers and meshers overflows or spins
+ * (issue 14: Pixel Spacing 1e200 crashed `render`). */
+#define VOL_SPACING_MIN 1e-6
+#define VOL_SPACING_MAX 1e6
+
 typedef struct Vol {
     atomic_int refs;
     size_t dim[3];           /* nx, ny, nz, each >= 1 */
@@ -68,6 +75,13 @@ typedef struct Vol {
     int frame;               /* which frame this volume holds */
     char format[64];         /* e.g. "NIfTI-1 (gzip)", "DICOM series (5 files)" */
     char descrip[81];        /* free text from the header, may be empty */
+    /* Why the voxel size is a stand-in (1 mm along that axis): the header
+     * gave none that can be used.  Empty when the spacing is known.  Measures
+     * in mm refuse such a volume (vol_mm_check). */
+    char spacing_unknown[128];
+    /* What the reader noticed and the user must hear (the core never
+     * prints; `info` and the command-line driver show it).  Empty if none. */
+    char warn[256];
 } Vol;
 
 /* Bytes per sample, short name ("int16"), or VOL_TYPE_NONE for an unknown name. */
@@ -98,6 +112,27 @@ void vol_geometry_set(Vol *v, const Mat4 *ijk_to_ras, VolXform src);
 
 /* Sets a diagonal geometry: spacing sx,sy,sz and origin 0, axes RAS. */
 void vol_spacing_set(Vol *v, double sx, double sy, double sz);
+
+/* The one check that a volume made from outside data is usable, run by
+ * vio_read after every reader: dims 1..VOL_DIM_MAX, spacing finite and
+ * within VOL_SPACING_MIN..VOL_SPACING_MAX, the index-to-patient matrix
+ * finite with independent columns.  `what` names the file in the message
+ * ("FILE: voxel spacing 1e+200 mm is out of range 1e-06 .. 1e+06"). */
+int vol_check(const Vol *v, const char *what, Err *e);
+
+/* True unless a reader marked the spacing unknown (spacing_unknown). */
+bool vol_spacing_known(const Vol *v);
+
+/* ERR_UNSUPPORTED naming `what` (a measure) when the spacing is unknown, so
+ * that no result in mm rests on a stand-in 1 mm. */
+int vol_mm_check(const Vol *v, const char *what, Err *e);
+
+/* Marks the spacing unknown with the reason, and adds the reason to warn. */
+void vol_spacing_unknown_set(Vol *v, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+/* Appends a warning ("; " between two); a full buffer keeps what fits. */
+void vol_warn(Vol *v, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
 /* Raw (unscaled) sample i as double; value (scaled) sample i. */
 double vol_raw_at(const Vol *v, size_t i);

@@ -138,6 +138,10 @@ raw_parse_spacing(RawSpec *spec, const char *spacing, Err *e)
             return err_set(e, ERR_USAGE, "--spacing: bad value '%s'; every spacing must be "
                            "greater than 0", spacing);
         }
+        if (!(s[i] >= VOL_SPACING_MIN && s[i] <= VOL_SPACING_MAX)) {
+            return err_set(e, ERR_USAGE, "--spacing: %g mm is out of range %g .. %g", s[i],
+                           VOL_SPACING_MIN, VOL_SPACING_MAX);
+        }
         spec->spacing[i] = s[i];
     }
     return ERR_OK;

@@ -33,8 +33,8 @@ vio_dir_has_dicom(const char *dir)
     return found;
 }
 
-int
-vio_read(Vol **out, const char *path, const VioOpts *o, Err *e)
+static int
+vio_read_any(Vol **out, const char *path, const VioOpts *o, Err *e)
 {
     static const VioOpts defaults = { -1, NULL, 0.0 };
     *out = NULL;
@@ -73,13 +73,34 @@ vio_read(Vol **out, const char *path, const VioOpts *o, Err *e)
                    "DICOM, PNG, PGM and NumPy; for headerless data give --raw DIMS)", path);
 }
 
+/* The choke point: whatever a reader made is checked once here, so every
+ * algorithm after it may assume a sane geometry (vol_check). */
+static int
+vio_checked(int rc, Vol **out, const char *what, Err *e)
+{
+    if (rc == ERR_OK && vol_check(*out, what, e)) {
+        vol_unref(*out);
+        *out = NULL;
+        return e ? (int)e->code : ERR_RANGE;
+    }
+    return rc;
+}
+
+int
+vio_read(Vol **out, const char *path, const VioOpts *o, Err *e)
+{
+    return vio_checked(vio_read_any(out, path, o, e), out, path, e);
+}
+
 int
 vio_read_many(Vol **out, const char *const *paths, int n, const VioOpts *o, Err *e)
 {
     if (n == 1) {
         return vio_read(out, paths[0], o, e);
     }
-    return img2d_stack_read(out, paths, n, o ? o->slice_mm : 0.0, e);
+    *out = NULL;
+    return vio_checked(img2d_stack_read(out, paths, n, o ? o->slice_mm : 0.0, e), out, paths[0],
+                       e);
 }
 
 bool

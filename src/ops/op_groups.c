@@ -16,13 +16,15 @@ static const OpField g_input[] = {
       .help = "--raw: the sample type", .flags = OPF_CLI },
     { .name = "endian", .kind = OPF_CHOICE, .choices = "little|big", .def = "little",
       .help = "--raw: byte order", .flags = OPF_CLI },
-    { .name = "spacing", .kind = OPF_POINT, .dims = 3, .min = 0, .max = 1e6, .unit = "mm",
-      .rule = "1,1,1", .help = "--raw: voxel size SX,SY,SZ", .flags = OPF_CLI | OPF_POSITIVE },
+    /* the bounds vol_check puts on every volume read, said before reading */
+    { .name = "spacing", .kind = OPF_POINT, .dims = 3, .min = VOL_SPACING_MIN,
+      .max = VOL_SPACING_MAX, .unit = "mm",
+      .rule = "1,1,1", .help = "--raw: voxel size SX,SY,SZ", .flags = OPF_CLI },
     { .name = "skip", .kind = OPF_INTEGER, .min = 0, .max = 1e15, .rule = "0",
       .help = "--raw: header bytes before the samples", .flags = OPF_CLI },
-    { .name = "slice-spacing", .kind = OPF_NUMBER, .min = 0, .max = 1e6, .unit = "mm",
-      .rule = "1", .help = "slice spacing of a stack of 2-D files",
-      .flags = OPF_CLI | OPF_POSITIVE },
+    { .name = "slice-spacing", .kind = OPF_NUMBER, .min = VOL_SPACING_MIN,
+      .max = VOL_SPACING_MAX, .unit = "mm",
+      .rule = "1", .help = "slice spacing of a stack of 2-D files", .flags = OPF_CLI },
 };
 
 static const OpField g_slice[] = {

@@ -1,0 +1,74 @@
+#!/bin/sh
+# Hostile geometry past the readers (issue 14): each file in tests/data/hostile/
+# (made by tests/data/hostile/make.py) once crashed or hung a command, or was
+# read silently wrong.  Every command must end within 20 s with exit 1 and a
+# message naming the file, never a crash (exit >= 128) or a hang (124).
+# Last line: "N passed, N failed".
+B=${1:-build}
+A="$B/anamica"
+H=tests/data/hostile
+T=$(mktemp -d "${TMPDIR:-/tmp}/anamica-hostile.XXXXXX")
+trap 'rm -rf "$T"' EXIT
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL cli_hostile: $*"; }
+
+# expect STATUS CMD...: runs CMD under a 20 s limit; output in $T/out, $T/err
+expect() {
+    want=$1; shift
+    timeout 20 "$@" >"$T/out" 2>"$T/err"
+    got=$?
+    if [ "$got" -eq "$want" ]; then
+        ok
+    elif [ "$got" -eq 124 ]; then
+        bad "$* -> hung (killed after 20 s)"
+    elif [ "$got" -ge 128 ]; then
+        bad "$* -> crashed (exit $got): $(head -c 300 "$T/err")"
+    else
+        bad "$* -> exit $got, want $want: $(head -c 300 "$T/err")"
+    fi
+}
+# has FILE TEXT: FILE contains TEXT
+has() {
+    if grep -q -- "$2" "$1"; then ok; else bad "$1 lacks '$2': $(head -c 300 "$1")"; fi
+}
+RANGE="is out of range 1e-06 .. 1e+06"
+
+# Spacing so large that the renderers' step arithmetic overflowed: refused
+# when read, whatever the command.
+for f in dcm_ps_1e200.dcm:1e+200 dcm_ps_1e308.dcm:1e+308 mha_1e200.mha:1e+200 \
+         mha_1e308.mha:1e+308; do
+    file=$H/${f%%:*}
+    val=${f#*:}
+    expect 1 "$A" render "$file" --mode mip -o "$T/r.png"
+    has "$T/err" "$file: voxel spacing $val mm $RANGE"
+    expect 1 "$A" render "$file" --mode surface --level 100 -o "$T/r.png"
+    has "$T/err" "$file: voxel spacing $val mm $RANGE"
+    expect 1 "$A" rehearse "$file" --entry 0,0,0 --target 1,1,1 --cut-size 2x2 -o "$T/r.png"
+    has "$T/err" "$file: voxel spacing $val mm $RANGE"
+    expect 1 "$A" info "$file"
+    has "$T/err" "$file: voxel spacing $val mm"
+done
+# a singular TransformMatrix
+expect 1 "$A" render "$H/mha_singular.mha" --mode mip -o "$T/r.png"
+has "$T/err" "mha_singular.mha: .*singular"
+
+# --spacing and --slice-spacing carry the same bounds in the table (exit 2:
+# a usage error names the option before anything is read)
+expect 2 "$A" render --raw 8,8,8 --type int16 --spacing 1e200,1e200,1 "$H/raw_8.raw" \
+    --mode surface --level 0 -o "$T/r.png"
+has "$T/err" "\-\-spacing '1e200,1e200,1': 1e+200 is out of range 1e-06 .. 1e+06 mm"
+expect 2 "$A" info --raw 8,8,8 --type int16 --spacing 1e-7,1,1 "$H/raw_8.raw"
+has "$T/err" "\-\-spacing"
+expect 2 "$A" info --slice-spacing 1e7 samples/FatMRISlice.png
+has "$T/err" "\-\-slice-spacing '1e7' is out of range: 1e-06 .. 1e+06 mm"
+# the bounds themselves are voxel sizes; a renderer that cannot step through
+# such a cell says so (exit 1) in bounded time
+expect 0 "$A" info --raw 8,8,8 --type int16 --spacing 1e6,1e-6,1 "$H/raw_8.raw"
+has "$T/out" "spacing:     1e+06 x 1e-06 x 1 mm"
+expect 1 "$A" render --raw 8,8,8 --type int16 --spacing 1e6,1e-6,1 "$H/raw_8.raw" \
+    --mode mip --size 16x16 -o "$T/r.png"
+has "$T/err" "more than 1000000 samples"
+
+echo "$pass passed, $fail failed"
