@@ -28,6 +28,10 @@ rehearse_plan(RehearsePlan *p, const Vol *v, const double entry[3], const double
     if (!(len > 1e-6)) {
         return err_set(e, ERR_RANGE, "rehearsal: entry and target are the same point");
     }
+    if (!isfinite(len)) {
+        /* the squares overflowed: no unit direction, no depth per step */
+        return err_set(e, ERR_RANGE, "rehearsal: entry and target are too far apart");
+    }
     if (!(rect_w > 0 && rect_h > 0 && isfinite(rect_w) && isfinite(rect_h))) {
         return err_set(e, ERR_RANGE, "rehearsal: cut size %g x %g mm; want both > 0", rect_w,
                        rect_h);

@@ -488,6 +488,17 @@ section_extract(Img **out, Vol *v, const SectPlane *pl, const SectOpts *o, SectI
     mat4_apply(c.i0, &inv, im->org);
     mat4_apply_dir(c.dx, &inv, im->ux);
     mat4_apply_dir(c.dy, &inv, im->uy);
+    for (int k = 0; k < 3; k++) {
+        /* a row's range and every sample's index need finite numbers (a
+         * NaN step would pass the range test and index anywhere) */
+        if (!isfinite(c.i0[k] + c.dx[k] * (double)w + c.dy[k] * (double)h) ||
+            !isfinite(c.dx[k]) || !isfinite(c.dy[k])) {
+            img_free(im);
+            return err_set(e, ERR_RANGE, "section: the volume's geometry (voxels %g x %g x %g"
+                           " mm) gives no finite pixel positions", v->spacing[0],
+                           v->spacing[1], v->spacing[2]);
+        }
+    }
     atomic_store(&c.next_row, 0);
     if (pg) {
         atomic_store(&pg->total, (unsigned long)h);

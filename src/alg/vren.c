@@ -398,7 +398,8 @@ vren_cell(const VCtx *c, const double p[3], int i0[3], double f[3])
             f[a] = 0;
             continue;
         }
-        q = q < 0 ? 0 : (q > n - 1 ? n - 1 : q);
+        /* written so that NaN clamps to 0 too: (int) of NaN is undefined */
+        q = q >= 0 ? (q > n - 1 ? n - 1 : q) : 0;
         int i = (int)q;
         i = i > n - 2 ? n - 2 : i;
         i0[a] = i;
@@ -663,9 +664,12 @@ vren_clip(const VCtx *c, const double oi[3], const double di[3], double *t0_out,
     if (!c->cam.perspective || t0 < 0) {
         t0 = t0 < 0 && c->cam.perspective ? 0 : t0;
     }
+    /* a chord of the footprint is at most its diagonal: the bound on the
+     * samples of any ray (never reached but by rounding or a bad ray) */
+    t1 = t1 - t0 > c->tspan ? t0 + c->tspan : t1;
     *t0_out = t0;
     *t1_out = t1;
-    return t0 <= t1;
+    return t0 <= t1 && isfinite(t0) && isfinite(t1);
 }
 
 /* Casts the ray through (px, py): rgb[3] (or value) and depth. */
@@ -702,7 +706,9 @@ vren_ray(const VCtx *c, double px, double py, float *pix, float *dep)
         bool was_cut = false;
         int wall = -1;
         double ert = o->ert;
-        while (kk <= kend) {
+        /* each pass takes kk up by at least 1 (|kk| < 2^52, vren_render),
+         * and kend - kk <= c->nmax (vren_clip): the bound only holds it */
+        for (double left = c->nmax + 2; kk <= kend && left > 0; left -= 1) {
             double t = kk * step;
             /* inside a cut? */
             int in = -1;
@@ -964,6 +970,45 @@ vren_img_meta(Img *im, const Camera *cam)
     }
 }
 
+/* What the ray loops assume of the geometry, so that no value can make a
+ * ray crash or spin: a finite matrix with a finite inverse, a footprint
+ * whose size is a finite number (not over- or underflowing: the camera's
+ * sphere is the footprint's), and ray parameters (mm from the eye) far
+ * below 2^52 steps, so that a sample counter always moves on. */
+static int
+vren_geometry_check(const VCtx *c, const Vol *v, Err *e)
+{
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 4; j++) {
+            if (!isfinite(v->ijk_to_ras.m[i][j]) || !isfinite(c->to_ijk.m[i][j])) {
+                return err_set(e, ERR_RANGE, "volume: the voxel-to-patient matrix or its"
+                               " inverse is not finite");
+            }
+        }
+    }
+    double bmin[3], bmax[3], ext[3], big = 0;
+    vren_footprint(v, bmin, bmax);
+    for (int a = 0; a < 3; a++) {
+        ext[a] = bmax[a] - bmin[a];
+        big = ext[a] > big ? ext[a] : big;
+    }
+    double d2 = 0;
+    for (int a = 0; a < 3 && big > 0 && isfinite(big); a++) {
+        d2 += (ext[a] / big) * (ext[a] / big);
+    }
+    double diag = big * sqrt(d2);   /* scaled: no overflow on the way */
+    if (!(diag > 0) || !isfinite(diag) || !(fabs(2 * c->cam.radius - diag) <= 1e-6 * diag)) {
+        return err_set(e, ERR_RANGE, "volume: its footprint (%g mm across) is too large or too"
+                       " small to render", diag);
+    }
+    double reach = (fabs(c->cam.dist) + 2 * c->cam.radius) / c->step;
+    if (!(reach < 0x1p50)) {
+        return err_set(e, ERR_RANGE, "volume: the view reaches %g steps of %g mm: too far",
+                       reach, c->step);
+    }
+    return ERR_OK;
+}
+
 double
 vren_min_spacing(const Vol *v)
 {
@@ -1013,11 +1058,16 @@ vren_render(Img **img, Img **depth, Vol *v, const VrenOpts *o, Progress *pg, Err
     if (!isfinite(c.step) || !(o->step >= 0) || !isfinite(step0)) {
         return err_set(e, ERR_RANGE, "step %g mm: want a finite step > 0", o->step);
     }
+    if ((rc = vren_geometry_check(&c, v, e))) {
+        return rc;
+    }
     double diag = 2.0 * c.cam.radius;
-    if (diag / c.step > VREN_SAMPLES_MAX) {
+    if (!(diag / c.step <= VREN_SAMPLES_MAX)) {
         return err_set(e, ERR_RANGE, "step %g mm: more than %d samples across the volume",
                        c.step, VREN_SAMPLES_MAX);
     }
+    c.nmax = floor(diag / c.step) + 4;
+    c.tspan = c.nmax * c.step;
     c.ratio = c.step / step0;
     for (int a = 0; a < 3; a++) {
         c.n[a] = (int)v->dim[a];
@@ -1062,6 +1112,7 @@ vren_render(Img **img, Img **depth, Vol *v, const VrenOpts *o, Progress *pg, Err
         c.br = own;
     }
     c.lv = &c.br->lv[o->tf.mode == TF_MIP ? 1 : 0];
+    c.walk_max = c.lv->nb[0] + c.lv->nb[1] + c.lv->nb[2] + 3;
     size_t nbt = (size_t)c.lv->nb[0] * (size_t)c.lv->nb[1] * (size_t)c.lv->nb[2];
     c.active = alloc_array(nbt, 1, "volume bricks", e);
     c.bgmax = alloc_array(nbt, sizeof *c.bgmax, "volume bricks", e);

@@ -34,6 +34,16 @@ vf_floor(double x)
     return i > x ? i - 1 : i;
 }
 
+/* The first sample index past a brick's exit x = te / step, as
+ * min(ceil(x), kend + 1), with x clamped to kk - 1 from below (the callers
+ * read any tn <= kk the same): vf_ceil is only given |x| < 2^52, also for a
+ * face far away along an axis the ray nearly runs parallel to. */
+static inline double
+vf_next_k(double x, double kk, double kend)
+{
+    return x < kend + 1 ? (x > kk - 1 ? vf_ceil(x) : kk - 1) : kend + 1;
+}
+
 static inline v4f
 vf_load(const float *p)
 {
@@ -59,9 +69,10 @@ vf_cell_f(const VCtx *c, const float p[3], float f[3], bool inner)
     float x = p[0], y = p[1], z = p[2];
     if (!inner) {
         float hx = (float)(c->n[0] - 1), hy = (float)(c->n[1] - 1), hz = (float)(c->n[2] - 1);
-        x = x < 0 ? 0 : (x > hx ? hx : x);
-        y = y < 0 ? 0 : (y > hy ? hy : y);
-        z = z < 0 ? 0 : (z > hz ? hz : z);
+        /* NaN clamps to 0 too ((int) of NaN is undefined) */
+        x = x >= 0 ? (x > hx ? hx : x) : 0;
+        y = y >= 0 ? (y > hy ? hy : y) : 0;
+        z = z >= 0 ? (z > hz ? hz : z) : 0;
     }
     int ix = (int)x, iy = (int)y, iz = (int)z;
     if (!inner) {
@@ -231,7 +242,7 @@ vf_walk_init(const VCtx *c, VfWalk *w, const double p[3], const double oi[3],
     w->bi = 0;
     for (int a = 0; a < 3; a++) {
         double q = p[a], hi = c->n[a] - 1;
-        q = q < 0 ? 0 : (q > hi ? hi : q);
+        q = q >= 0 ? (q > hi ? hi : q) : 0;   /* NaN to 0 */
         int i = (int)q;
         i = i > c->n[a] - 2 ? c->n[a] - 2 : i;
         int b = i >> L->shift;
@@ -348,12 +359,13 @@ vf_composite(const VCtx *c, int mode, bool one, double px, double py, float *pix
                             oi[2] + kk * step * di[2] };
             vf_walk_init(c, &wk, p, oi, di, idi);
         }
-        while (kk <= kend) {
+        /* one pass a brick: the walk's own end comes first, the count bounds it */
+        for (int left = c->walk_max; kk <= kend && left > 0; left--) {
             double te = vf_walk_exit(&wk);
             bool on = o->no_skip || c->active[wk.bi];
             bool inner = vf_inner(c, wk.b);
             bool more = vf_walk_next(c, &wk);
-            double tn = te < INFINITY ? vf_ceil(te * istep) : kend + 1;
+            double tn = vf_next_k(te * istep, kk, kend);
             tn = tn < kend + 1 ? tn : kend + 1;
             if (tn <= kk || !on) {
                 kk = tn > kk ? tn : kk;
@@ -520,11 +532,12 @@ vren_ray_mip(const VCtx *c, double px, double py, float *pix, float *dep)
             any = true;
         }
         VfSeg seg[VF_SEGS];
-        int ns = 0, top = -1;
+        int ns = 0, top = -1, left = c->walk_max;
         bool more = kk <= kend;
-        while (more && kk <= kend) {
+        /* one pass a brick (both loops): the count bounds the walk */
+        for (; more && kk <= kend && left > 0; left--) {
             double te = vf_walk_exit(&wk);
-            double tn = te < INFINITY ? vf_ceil(te * istep) : kend + 1;
+            double tn = vf_next_k(te * istep, kk, kend);
             tn = tn < kend + 1 ? tn : kend + 1;
             if (tn > kk) {
                 if (ns == VF_SEGS) {
@@ -553,9 +566,9 @@ vren_ray_mip(const VCtx *c, double px, double py, float *pix, float *dep)
             vf_mip_seg(c, s, oi, di, &best, &tbest);
         }
         /* what did not fit the list, in order */
-        while (more && kk <= kend) {
+        for (; more && kk <= kend && left > 0; left--) {
             double te = vf_walk_exit(&wk);
-            double tn = te < INFINITY ? vf_ceil(te * istep) : kend + 1;
+            double tn = vf_next_k(te * istep, kk, kend);
             tn = tn < kend + 1 ? tn : kend + 1;
             VfSeg s = { kk, tn, wk.bi, { wk.b[0], wk.b[1], wk.b[2] } };
             float m = bmx[s.bi];
@@ -573,6 +586,15 @@ vren_ray_mip(const VCtx *c, double px, double py, float *pix, float *dep)
 }
 
 /* --- per frame ------------------------------------------------------------------ */
+
+/* A screen coordinate (an integer-valued double) as an int in [-1, n]: the
+ * same rectangle after the callers clamp it to 0 .. n - 1, and no undefined
+ * conversion for a point far off screen (a large zoom) or NaN (-1). */
+static int
+vf_icl(double x, int n)
+{
+    return x >= -1 ? (x <= n ? (int)x : n) : -1;
+}
 
 /* The first-hit map: for every active brick, the box its samples can lie
  * in (index [8b - 0.5, 8b + 8.5], within the footprint) projected to the
@@ -687,10 +709,10 @@ vf_fh_build(VCtx *c, Err *e)
                 } else {
                     /* a ray at px in [x, x + 1) uses the cell of floor(px): one
                      * pixel of margin either side */
-                    x0 = (int)floor((xmin - 1) / VREN_FH_CELL);
-                    x1 = (int)floor((xmax + 1) / VREN_FH_CELL);
-                    y0 = (int)floor((ymin - 1) / VREN_FH_CELL);
-                    y1 = (int)floor((ymax + 1) / VREN_FH_CELL);
+                    x0 = vf_icl(floor((xmin - 1) / VREN_FH_CELL), c->fhw);
+                    x1 = vf_icl(floor((xmax + 1) / VREN_FH_CELL), c->fhw);
+                    y0 = vf_icl(floor((ymin - 1) / VREN_FH_CELL), c->fhh);
+                    y1 = vf_icl(floor((ymax + 1) / VREN_FH_CELL), c->fhh);
                     x0 = x0 < 0 ? 0 : x0;
                     y0 = y0 < 0 ? 0 : y0;
                     x1 = x1 >= c->fhw ? c->fhw - 1 : x1;
@@ -799,8 +821,8 @@ vf_fp_build(VCtx *c, Err *e)
                         ya = ys[k] < ya ? ys[k] : ya;
                         yb = ys[k] > yb ? ys[k] : yb;
                     }
-                    int x0 = (int)floor(xa - 1), x1 = (int)floor(xb + 1);
-                    int y0 = (int)floor(ya - 1), y1 = (int)floor(yb + 1);
+                    int x0 = vf_icl(floor(xa - 1), w), x1 = vf_icl(floor(xb + 1), w);
+                    int y0 = vf_icl(floor(ya - 1), h), y1 = vf_icl(floor(yb + 1), h);
                     x0 = x0 < 0 ? 0 : x0;
                     y0 = y0 < 0 ? 0 : y0;
                     x1 = x1 >= w ? w - 1 : x1;

@@ -59,6 +59,9 @@ typedef struct VCtx {
     int nq;                /* tissues that can show: surface (value, width) or */
     double qa[TF_TISSUES_MAX], qb[TF_TISSUES_MAX];  /* transparent (lo, hi) */
     double step, ratio;    /* mm; step / step0 */
+    double nmax;           /* most samples a ray takes: the footprint's diagonal / step + 4 */
+    double tspan;          /* nmax * step: the longest ray interval (mm) */
+    int walk_max;          /* most bricks a ray's walk visits: nb[0] + nb[1] + nb[2] + 3 */
     double light[3];
     double wall_min;       /* lowest value of an opaque tissue */
     const VrenBricks *br;

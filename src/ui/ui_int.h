@@ -64,6 +64,12 @@ void ui_say(Ui *ui, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 void ui_op_run(Ui *ui, int op, UiArgs *args);
 /* Jobs that finished: make their windows, report failures. */
 void ui_jobs_collect(Ui *ui);
+/* Every job the scheduler knows, oldest first, in an array the caller frees
+ * (*out; no fixed size: a session can run any number of jobs); the count,
+ * or -1 when memory runs out (*out NULL). */
+int ui_jobs_snapshot(Ui *ui, SchedInfo **out);
+/* job_cancel: the newest running or queued job; all: every one. */
+void ui_job_cancel(Ui *ui, bool all);
 /* The image the focused window shows (a copy the caller frees), or NULL. */
 Img *ui_focus_img(Ui *ui, UiWin **win);
 void ui_journal(Ui *ui, const char *fmt, ...) __attribute__((format(printf, 2, 3)));

@@ -635,9 +635,12 @@ ui_key(Ui *ui, int ch)
 static void
 ui_draw_jobs(Ui *ui, const UiWin *w)
 {
-    SchedInfo info[64];
-    int n = sched_snapshot(ui->sched, info, 64);
-    n = n > 64 ? 64 : n;
+    SchedInfo *info;
+    int n = ui_jobs_snapshot(ui, &info);
+    if (n < 0) {
+        mvaddnstr(w->y + 1, w->x + 1, "out of memory listing the jobs", w->w - 2);
+        return;
+    }
     int rows = w->h - 2, first = n > rows ? n - rows : 0, bar = w->w - 40;
     bar = bar < 5 ? 5 : (bar > 30 ? 30 : bar);
     for (int i = first, r = 0; i < n; i++, r++) {
@@ -647,6 +650,7 @@ ui_draw_jobs(Ui *ui, const UiWin *w)
                   "##############################", bar - fill, "", info[i].elapsed_s,
                   w->w - bar - 26 > 0 ? w->w - bar - 26 : 0, info[i].name);
     }
+    free(info);
     if (n == 0) {
         mvaddnstr(w->y + 1, w->x + 1, "no jobs yet: Image > Filter, Calculate ... start them",
                   w->w - 2);

@@ -322,24 +322,53 @@ ui_op_jobs(Ui *ui)
     ui_win_add(ui, UIW_JOBS, "jobs");
 }
 
-static void
-ui_op_job_cancel(Ui *ui, bool all)
+int
+ui_jobs_snapshot(Ui *ui, SchedInfo **out)
+{
+    *out = NULL;
+    /* as many as there are: jobs can be submitted between the count and the
+     * copy, so the copy is redone (bounded) until it held them all */
+    int cap = 64;
+    for (int tries = 0; tries < 8; tries++) {
+        SchedInfo *info = malloc((size_t)cap * sizeof *info);
+        if (!info) {
+            return -1;
+        }
+        int n = sched_snapshot(ui->sched, info, cap);
+        if (n <= cap) {
+            *out = info;
+            return n;
+        }
+        free(info);
+        cap = n + 16;
+    }
+    return -1;
+}
+
+void
+ui_job_cancel(Ui *ui, bool all)
 {
     if (all) {
         int n = sched_cancel_all(ui->sched);
         ui_say(ui, "cancelled %d job%s", n, n == 1 ? "" : "s");
         return;
     }
-    SchedInfo info[64];
-    int n = sched_snapshot(ui->sched, info, 64);
+    SchedInfo *info;
+    int n = ui_jobs_snapshot(ui, &info);
+    if (n < 0) {
+        ui_say(ui, "out of memory listing the jobs");
+        return;
+    }
     for (int i = n - 1; i >= 0; i--) {
         if (info[i].state == JOB_RUNNING || info[i].state == JOB_QUEUED) {
             if (sched_cancel_id(ui->sched, info[i].id)) {
                 ui_say(ui, "cancelling %s", info[i].name);
             }
+            free(info);
             return;
         }
     }
+    free(info);
     ui_say(ui, "no running job to cancel");
 }
 
@@ -464,7 +493,7 @@ ui_action(Ui *ui, const char *name, UiWin *w, const OpArgs *oa)
     } else if (strcmp(name, "jobs") == 0) {
         ui_op_jobs(ui);
     } else if (strcmp(name, "job_cancel") == 0 || strcmp(name, "job_cancel_all") == 0) {
-        ui_op_job_cancel(ui, strcmp(name, "job_cancel_all") == 0);
+        ui_job_cancel(ui, strcmp(name, "job_cancel_all") == 0);
     } else if (strcmp(name, "menu") == 0) {
         int item = ui_menu_bar(ui, -1);
         if (item >= 0) {
