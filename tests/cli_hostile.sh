@@ -71,4 +71,48 @@ expect 1 "$A" render --raw 8,8,8 --type int16 --spacing 1e6,1e-6,1 "$H/raw_8.raw
     --mode mip --size 16x16 -o "$T/r.png"
 has "$T/err" "more than 1000000 samples"
 
+# NIfTI pixdim with no qform or sform: negative sizes by their absolute values
+# (as the standard and nibabel), with a warning on stderr and in `info`
+expect 0 "$A" info "$H/nii_negative.nii"
+has "$T/out" "spacing:     1 x 2 x 3 mm"
+has "$T/out" "warning:     negative voxel size pixdim\[1\] = -1"
+has "$T/err" "anamica: $H/nii_negative.nii: negative voxel size"
+expect 0 "$A" measure distance "$H/nii_negative.nii" --from 0,0,0 --to 0,0,1
+has "$T/out" "distance_mm: 3 mm"
+# NaN, Inf and 0: loaded with the spacing unknown, said; measures in mm refused
+for f in nan:"pixdim\[1\] = nan" inf:"pixdim\[2\] = inf" zero:"pixdim\[3\] = 0"; do
+    file=$H/nii_${f%%:*}.nii
+    why=${f#*:}
+    expect 0 "$A" info "$file"
+    has "$T/out" "spacing:     unknown ($why in the header)"
+    has "$T/err" "$file: voxel size unknown ($why"
+    expect 0 "$A" info "$file" --json
+    has "$T/out" "\"spacing\": null, \"spacing_unknown\": \"$why in the header\""
+    expect 1 "$A" measure distance "$file" --from 0,0,0 --to 1,1,1
+    has "$T/err" "measure distance needs the voxel size in mm, and this volume's is unknown"
+    expect 1 "$A" measure angle "$file" --at 0,0,0 --a 1,0,0 --b 0,1,1
+    has "$T/err" "measure angle needs the voxel size in mm"
+    expect 1 "$A" measure voxels "$file" --threshold 0:100
+    has "$T/err" "measure voxels needs the voxel size in mm"
+    expect 1 "$A" iso "$file" --level 50
+    has "$T/err" "iso (area in mm2, volume in mm3) needs the voxel size in mm"
+    # pictures need no mm: still made
+    expect 0 "$A" slice "$file" -o "$T/s.png"
+done
+
+# info --json: JSON has no inf or nan; null and a field that says why
+for f in mha_inf mha_nan; do
+    expect 0 "$A" info "$H/$f.mha" --json
+    if python3 -c 'import json, sys; json.load(open(sys.argv[1]))' "$T/out" 2>/dev/null; then
+        ok
+    else
+        bad "info --json $f.mha is not JSON: $(head -c 300 "$T/out")"
+    fi
+    has "$T/out" '"range": null'
+done
+expect 0 "$A" info "$H/mha_inf.mha" --json
+has "$T/out" '"non_finite": {"range": "-inf .. inf"}'
+expect 0 "$A" info "$H/mha_nan.mha" --json
+has "$T/out" '"non_finite": {"range": "no sample is a number (all NaN)"}'
+
 echo "$pass passed, $fail failed"

@@ -98,7 +98,8 @@ nii_dims_extreme(void)
 }
 
 /* NaN quaternion, NaN slope, inf srow and inf/NaN pixdim: the volume still
- * reads, with identity scaling and 1 mm fallback spacing. */
+ * reads, with identity scaling; 1 mm stands in for the unusable pixdims, the
+ * spacing is marked unknown, and pixdim -2 counts as 2 (issue 14). */
 static void
 nii_nan_geometry_reads(void)
 {
@@ -125,8 +126,10 @@ nii_nan_geometry_reads(void)
     T_NEAR(v->slope, 1.0, 0);
     T_NEAR(v->inter, 0.0, 0);
     for (int i = 0; i < 3; i++) {
-        T_NEAR(v->spacing[i], 1.0, 1e-12);
+        T_NEAR(v->spacing[i], i == 2 ? 2.0 : 1.0, 1e-12);
     }
+    T_CHECK(!vol_spacing_known(v));
+    T_CONTAINS(v->spacing_unknown, "pixdim[1] = inf, pixdim[2] = nan");
     T_EQ(((const int16_t *)v->data)[7], 400);
     vol_unref(v);
 }

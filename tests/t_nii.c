@@ -519,7 +519,7 @@ reads_handmade_big_endian_4d(void)
     h.inter = 7;
     h.pixdim[1] = 1500;          /* micron */
     h.pixdim[2] = 2000;
-    h.pixdim[3] = -3;            /* invalid: treated as 1 micron */
+    h.pixdim[3] = -3;            /* negative: 3 micron, as nibabel reads it */
     h.units = 3 | 8;
     snprintf(h.descrip, sizeof h.descrip, "  hand\tmade  ");
     int16_t be[72];
@@ -540,13 +540,64 @@ reads_handmade_big_endian_4d(void)
         T_NEAR(v->inter, 0, 0);
         T_NEAR(v->spacing[0], 1.5, 1e-9);
         T_NEAR(v->spacing[1], 2.0, 1e-9);
-        T_NEAR(v->spacing[2], 0.001, 1e-12);
+        T_NEAR(v->spacing[2], 0.003, 1e-12);
+        T_CONTAINS(v->warn, "negative voxel size pixdim[3] = -3");
+        T_CHECK(vol_spacing_known(v));
         T_EQ(v->xform, VOL_XFORM_NONE);
         T_STREQ(v->descrip, "hand made");
         vol_unref(v);
     }
     expect_fail(p, 3, ERR_RANGE, "the file has 3 frames");
     expect_fail(p, -2, ERR_RANGE, "frame -2 is out of range");
+}
+
+/* pixdim with no qform or sform (issue 14): negative sizes by their absolute
+ * values with a warning; NaN, Inf and 0 are 1 mm stand-ins with the spacing
+ * marked unknown; a qform takes the same sizes; an sform needs no pixdim. */
+static void
+pixdim_negative_and_unusable(void)
+{
+    small_init();
+    static const struct {
+        float p[3];
+        short qcode, scode;
+        double want[3];
+        const char *warn, *unknown;
+    } c[] = {
+        { { -1, -2, -3 }, 0, 0, { 1, 2, 3 }, "pixdim[1] = -1, pixdim[2] = -2, pixdim[3] = -3: "
+          "the absolute values are used", "" },
+        { { NAN, 2, 3 }, 0, 0, { 1, 2, 3 }, "voxel size unknown (pixdim[1] = nan",
+          "pixdim[1] = nan in the header" },
+        { { 2, INFINITY, 0 }, 0, 0, { 2, 1, 1 }, "pixdim[2] = inf, pixdim[3] = 0",
+          "pixdim[2] = inf, pixdim[3] = 0 in the header" },
+        { { 2, -3, 0 }, 1, 0, { 2, 3, 1 }, "pixdim[2] = -3", "pixdim[3] = 0 in the header" },
+        { { 0, 0, 0 }, 0, 1, { 1, 1, 1 }, "", "" }, /* srow_x: (1,0,0) ... */
+    };
+    for (size_t i = 0; i < sizeof c / sizeof c[0]; i++) {
+        H h;
+        h_default(&h);
+        for (int k = 0; k < 3; k++) {
+            h.pixdim[k + 1] = c[i].p[k];
+        }
+        h.qcode = c[i].qcode;
+        h.scode = c[i].scode;
+        h.srow[0] = h.srow[5] = h.srow[10] = 1;
+        const char *p = h_write("pixdim.nii", &h, false, 352, small_data, sizeof small_data);
+        Vol *v = NULL;
+        Err e;
+        T_EQ(nii_read(&v, p, 0, &e), ERR_OK);
+        if (!v) {
+            continue;
+        }
+        for (int k = 0; k < 3; k++) {
+            T_NEAR(v->spacing[k], c[i].want[k], 1e-9);
+        }
+        T_CONTAINS(v->warn, c[i].warn);
+        T_CONTAINS(v->spacing_unknown, c[i].unknown);
+        T_EQ(vol_spacing_known(v), c[i].unknown[0] == '\0');
+        T_EQ(v->warn[0] == '\0', c[i].warn[0] == '\0');
+        vol_unref(v);
+    }
 }
 
 /* example4d.nii.gz's quaternion with the sform cleared.  Its a is below float
@@ -1141,6 +1192,7 @@ t_nii(void)
     T_RUN(write_failures_leave_nothing);
     T_RUN(write_replaces_existing_file);
     T_RUN(reads_handmade_big_endian_4d);
+    T_RUN(pixdim_negative_and_unusable);
     T_RUN(reads_qform_like_nibabel);
     T_RUN(broken_orientation_falls_back);
     T_RUN(pair_given_by_either_name);

@@ -118,6 +118,9 @@ cli_input_load(const CliInput *in, Vol **out)
     if (vio_read_many(out, in->paths, in->n_paths, &o, &e)) {
         return cli_fail(&e);
     }
+    if ((*out)->warn[0]) { /* the core never prints: what the reader noticed, said here */
+        fprintf(stderr, "anamica: %s: %s\n", in->paths[0], (*out)->warn);
+    }
     return CLI_OK;
 }
 

@@ -325,9 +325,35 @@ nii_pos_or_one(double x)
     return (isfinite(x) && x > 0) ? x : 1.0;
 }
 
+/* The voxel size along each axis from pixdim[1..3], as the standard and
+ * nibabel read it: a negative value by its absolute value (with a warning);
+ * NaN, Inf or 0 are no size at all: 1 mm stands in and the volume's spacing
+ * is marked unknown, so that no measure in mm rests on it. */
+static void
+nii_pixdims(const NiiHdr *h, Vol *v, double sc[3])
+{
+    char neg[96] = "", none[96] = "";
+    for (int i = 0; i < 3; i++) {
+        double x = h->pixdim[i + 1];
+        char *buf = isfinite(x) && x != 0 ? neg : none;
+        size_t n = strlen(buf);
+        snprintf(buf + n, sizeof neg - n, "%spixdim[%d] = %g", n ? ", " : "", i + 1, x);
+        if (buf == neg && x > 0) {
+            buf[n] = '\0'; /* a positive size: nothing to say */
+        }
+        sc[i] = buf == none ? 1.0 : fabs(x);
+    }
+    if (v && neg[0]) {
+        vol_warn(v, "negative voxel size %s: the absolute values are used", neg);
+    }
+    if (v && none[0]) {
+        vol_spacing_unknown_set(v, "%s in the header", none);
+    }
+}
+
 /* Builds the qform matrix; false when the quaternion is unusable. */
 static bool
-nii_qform(const NiiHdr *h, Mat4 *m)
+nii_qform(const NiiHdr *h, const double sc_in[3], Mat4 *m)
 {
     double b = h->quatern[0], c = h->quatern[1], d = h->quatern[2];
     double s = b * b + c * c + d * d, a;
@@ -345,8 +371,7 @@ nii_qform(const NiiHdr *h, Mat4 *m)
     } else {
         a = sqrt(1.0 - s);
     }
-    double sc[3] = { nii_pos_or_one(h->pixdim[1]), nii_pos_or_one(h->pixdim[2]),
-                     nii_pos_or_one(h->pixdim[3]) };
+    double sc[3] = { sc_in[0], sc_in[1], sc_in[2] };
     if (h->pixdim[0] < 0) {
         sc[2] = -sc[2];         /* qfac: left-handed voxel grid */
     }
@@ -383,14 +408,19 @@ nii_geometry(Vol *v, const NiiHdr *h)
             src = VOL_XFORM_SFORM;
         }
     }
-    if (src == VOL_XFORM_NONE && h->qform_code > 0 && nii_qform(h, &m)) {
+    double sc[3];
+    nii_pixdims(h, NULL, sc);
+    if (src == VOL_XFORM_NONE && h->qform_code > 0 && nii_qform(h, sc, &m)) {
         src = VOL_XFORM_QFORM;
     }
     if (src == VOL_XFORM_NONE) {
         mat4_identity(&m);
         for (int i = 0; i < 3; i++) {
-            m.m[i][i] = nii_pos_or_one(h->pixdim[i + 1]);
+            m.m[i][i] = sc[i];
         }
+    }
+    if (src != VOL_XFORM_SFORM) {
+        nii_pixdims(h, v, sc); /* pixdim gave the sizes: say what was odd in it */
     }
     for (int i = 0; i < 3; i++) {
         for (int j = 0; j < 4; j++) {

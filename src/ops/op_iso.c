@@ -72,7 +72,9 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
 {
     IsoOpts o;
     iso_opts_default(&o);
-    int rc = check(a, &o, e);
+    /* its area and enclosed volume are in mm */
+    int rc = vol_mm_check(in->vol, "iso (area in mm2, volume in mm3)", e);
+    rc = rc ? rc : check(a, &o, e);
     if (rc) {
         return rc;
     }

@@ -25,6 +25,10 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     (void)pg;
     double p[3][3], deg;
     int rc;
+    /* the angle between rays depends on the voxel's shape too */
+    if ((rc = vol_mm_check(in->vol, "measure angle", e))) {
+        return rc;
+    }
     if ((rc = opm_point(a, in->vol, "at", p[0], e)) || (rc = opm_point(a, in->vol, "a", p[1], e))
         || (rc = opm_point(a, in->vol, "b", p[2], e))) {
         return rc;

@@ -21,6 +21,9 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     (void)pg;
     double p[2][3];
     int rc;
+    if ((rc = vol_mm_check(in->vol, "measure distance", e))) {
+        return rc; /* no length from a stand-in 1 mm voxel */
+    }
     if ((rc = opm_point(a, in->vol, "from", p[0], e))
         || (rc = opm_point(a, in->vol, "to", p[1], e))) {
         return rc;

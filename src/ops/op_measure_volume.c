@@ -135,6 +135,9 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
 {
     (void)pg;
     Vol *vol = in->vol;
+    if (vol_mm_check(vol, "measure volume", e)) {
+        return e ? (int)e->code : ERR_UNSUPPORTED;
+    }
     const char *cpath = op_str(a, "contours");
     const char *mesh_out = op_str(a, "mesh"), *rend = op_str(a, "render");
     double gap = op_num(a, "gap");

@@ -16,6 +16,10 @@ run(OpResult *res, const OpArgs *a, const OpIn *in, Progress *pg, Err *e)
     const double *thr = op_vec(a, "threshold", &n);
     size_t count;
     double mm3;
+    int rc = vol_mm_check(in->vol, "measure voxels", e);
+    if (rc) {
+        return rc;
+    }
     if (meas_voxel_volume(&count, &mm3, in->vol, thr[0], thr[1], e)) {
         return err_wrap(e, "measure voxels");
     }

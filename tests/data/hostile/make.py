@@ -73,6 +73,12 @@ def main():
     nii("nii_nan.nii", (float("nan"), 1.0, 1.0))
     nii("nii_inf.nii", (1.0, float("inf"), 1.0))
     nii("nii_zero.nii", (1.0, 1.0, 0.0))
+    # float samples holding -inf, inf and nan: `info --json` must stay JSON
+    hdr = ("ObjectType = Image\nNDims = 3\nDimSize = 2 2 1\nElementSpacing = 1 1 1\n"
+           "ElementType = MET_FLOAT\nElementDataFile = LOCAL\n")
+    put("mha_inf.mha", hdr.encode() + struct.pack("<4f", float("-inf"), 0, float("inf"),
+                                                   float("nan")))
+    put("mha_nan.mha", hdr.encode() + struct.pack("<4f", *([float("nan")] * 4)))
     # raw: 8x8x8 int16 for --raw 8,8,8 --spacing 1e200,1e200,1
     put("raw_8.raw", bytes(8 * 8 * 8 * 2))
 
