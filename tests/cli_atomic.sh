@@ -4,7 +4,8 @@
 # each kill the target must be the complete old file or the complete new
 # one (never partial), and the only other files left may be the writer's
 # temporaries NAME.tmpXXXXXX.  Also: ANAMICA_MEM_LIMIT refuses a volume
-# before allocating.  Last line: "N passed, N failed".
+# before allocating, is one budget for a run, and its value is checked.
+# Last line: "N passed, N failed".
 B=${1:-build}
 A="$B/anamica"
 T=$(mktemp -d "${TMPDIR:-/tmp}/anamica-atomic.XXXXXX")
@@ -75,6 +76,29 @@ if [ "$rc" -eq 1 ]; then ok; else bad "ANAMICA_MEM_LIMIT=1M convert -> exit $rc,
 if grep -q "big.nii: 224x224x224 float32 would need 42.9 MiB, more than the 1.0 MiB" "$T/err"
 then ok; else bad "ANAMICA_MEM_LIMIT message: $(head -c 300 "$T/err")"; fi
 if [ ! -e "$T/limited.mha" ]; then ok; else bad "a refused convert wrote its output"; fi
+
+# ANAMICA_MEM_LIMIT's value (issue 14): a size with K/M/G/T (powers of 1024);
+# anything else is refused at start-up (exit 2, naming the variable and the
+# value), never read as something else or ignored.
+for v in abc 0 -5 1.5G 12MB 99999999999999999999999; do
+    ANAMICA_MEM_LIMIT=$v "$A" info "$T/big.nii" >"$T/out" 2>"$T/err"
+    rc=$?
+    if [ "$rc" -eq 2 ] && grep -q "ANAMICA_MEM_LIMIT '$v'" "$T/err" && [ ! -s "$T/out" ]
+    then ok; else bad "ANAMICA_MEM_LIMIT=$v -> exit $rc: $(head -c 200 "$T/err")"; fi
+done
+for v in 1T 2g 500M 4096000K; do
+    if ANAMICA_MEM_LIMIT=$v "$A" info "$T/big.nii" >/dev/null 2>"$T/err"; then ok; else
+        bad "ANAMICA_MEM_LIMIT=$v info failed: $(head -c 200 "$T/err")"
+    fi
+done
+# The limit is one budget for the run: the 42.9 MiB volume fits 60M, but not
+# with the mesh iso makes of it as well.
+ANAMICA_MEM_LIMIT=60M "$A" iso "$T/big.nii" --json >"$T/out" 2>"$T/err"
+rc=$?
+if [ "$rc" -eq 1 ] && grep -q "would pass ANAMICA_MEM_LIMIT 60.0 MiB (in use" "$T/err"
+then ok; else bad "ANAMICA_MEM_LIMIT=60M iso -> exit $rc: $(head -c 300 "$T/err")"; fi
+if "$A" --help | grep -q "^take together" && "$A" --help | grep -q "powers of 1024"
+then ok; else bad "--help does not describe ANAMICA_MEM_LIMIT as a budget in powers of 1024"; fi
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

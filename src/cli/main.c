@@ -64,8 +64,10 @@ main_help(FILE *fp)
         }
     }
     fprintf(fp, "\n'anamica COMMAND --help' describes a command.  Exit status: 0 success, "
-            "1 error, 2 usage error.\nEnvironment: ANAMICA_MEM_LIMIT (bytes, or 512M, 8G) caps "
-            "the memory one volume may take.\n");
+            "1 error, 2 usage error.\nEnvironment: ANAMICA_MEM_LIMIT caps the memory a run's "
+            "scans, views, meshes and images\ntake together: a whole number of bytes, or "
+            "with K, M, G or T (powers of 1024: 512M, 8G);\nunset, 3/4 of the machine's "
+            "memory.\n");
 }
 
 /* `anamica measure [--help]`: a group word of the OP_SUBCMD ops (measure_area
@@ -123,6 +125,13 @@ main(int argc, char **argv)
     if (cli_is_help(argv[1]) || strcmp(argv[1], "help") == 0) {
         main_help(stdout);
         return CLI_OK;
+    }
+    /* A limit that cannot be read is refused before any work, not ignored. */
+    Err e;
+    err_clear(&e);
+    if (alloc_limit_init(&e)) {
+        fprintf(stderr, "anamica: %s\n", e.msg);
+        return CLI_USAGE;
     }
     if (strcmp(argv[1], "--check-menu") == 0) {
         return cmd_main(op_find("check_menu"), argc - 1, argv + 1);

@@ -2,9 +2,11 @@
  *
  * Layer: core.  Allocation failure is an ordinary error in anamica, never an
  * abort: a 512^3 float volume is half a gigabyte.  alloc_array() checks the
- * n*size product for overflow and a process-wide byte limit (so an absurd
- * header is refused before the allocation, with the size it would need), and
- * has a countdown for fault-injection tests.  Large blocks are asked to use
+ * n*size product for overflow and a process-wide budget: the bytes of all
+ * live blocks together (a scan, its float view, meshes, images) stay within
+ * the limit, so an absurd header is refused before the allocation, with the
+ * size it would need and what is in use.  It has a countdown for
+ * fault-injection tests.  Large blocks are asked to use
  * transparent huge pages, since first-touch page faults dominate load time.
  * Thread safety: all functions may be called from any thread.
  */
@@ -22,14 +24,31 @@ void *alloc_array(size_t n, size_t size, const char *what, Err *e);
 /* As alloc_array, zero-filled. */
 void *alloc_zero(size_t n, size_t size, const char *what, Err *e);
 
-/* Frees a block from alloc_array/alloc_zero; NULL is a no-op. */
+/* Frees a block from alloc_array/alloc_zero (only those: the block keeps its
+ * size in a header, and free() of it would be wrong); its bytes go back to
+ * the budget.  NULL is a no-op. */
 void alloc_free(void *p);
 
-/* The largest single allocation allowed (bytes).  Default: the
- * ANAMICA_MEM_LIMIT environment variable (bytes, or with suffix K/M/G),
- * else 3/4 of physical memory. */
+/* The budget (bytes) that all live alloc_array blocks share.  Default: the
+ * ANAMICA_MEM_LIMIT environment variable, else 3/4 of physical memory.
+ * alloc_limit_set replaces it (tests); blocks in use stay counted. */
 size_t alloc_limit_get(void);
 void alloc_limit_set(size_t bytes);
+
+/* Bytes of the alloc_array blocks not yet freed (their sizes as asked). */
+size_t alloc_in_use(void);
+
+/* Parses a size: a positive whole number of bytes, optionally followed by K,
+ * M, G or T (either case; powers of 1024: 512M = 512 MiB).  Anything else
+ * (a sign, a fraction, 0, other letters, a value past SIZE_MAX) is an error
+ * that quotes s.  Returns ERR_OK and sets *bytes, or the error. */
+int alloc_limit_parse(const char *s, size_t *bytes, Err *e);
+
+/* For a program's main, at start-up: reads ANAMICA_MEM_LIMIT (unset or empty:
+ * the default).  A value alloc_limit_parse refuses is an error naming the
+ * variable and the value (main exits 2); alloc_limit_get alone would fall
+ * back to the default. */
+int alloc_limit_init(Err *e);
 
 /* Fault injection, for tests: the n-th alloc_array / alloc_zero from now,
  * on any thread, fails as a real shortage does (NULL, ERR_NOMEM, "... out of
