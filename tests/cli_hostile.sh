@@ -115,4 +115,22 @@ has "$T/out" '"non_finite": {"range": "-inf .. inf"}'
 expect 0 "$A" info "$H/mha_nan.mha" --json
 has "$T/out" '"non_finite": {"range": "no sample is a number (all NaN)"}'
 
+# A DICOM series with uneven slices: a gap more than 10% from the median is
+# refused (the first slice 200 mm from the rest was loaded at the median
+# 1.25 mm, and `convert` put three slices ~200 mm from their positions)
+for cmd in info "convert -o $T/u.nii" "slice -o $T/u.png"; do
+    # shellcheck disable=SC2086
+    expect 1 "$A" $cmd "$H/dcm_uneven"
+    has "$T/err" "dcm_uneven/s0.dcm and .*dcm_uneven/s1.dcm are 200 mm apart, but the series' \
+slices are 1.25 mm apart (the median gap)"
+done
+[ -e "$T/u.nii" ] && bad "convert wrote a volume of the refused series" || ok
+# a gap 4% off: loaded at the median, said on stderr and by info
+expect 0 "$A" info "$H/dcm_uneven_warn"
+has "$T/err" "dcm_uneven_warn: uneven slices: .*s2.dcm and .*s3.dcm are 1.3 mm apart, loaded at \
+the median 1.25 mm (slices up to 0.05 mm from their positions)"
+has "$T/out" "warning:     uneven slices"
+expect 0 "$A" info "$H/dcm_uneven_warn" --json
+has "$T/out" '"warning": "uneven slices'
+
 echo "$pass passed, $fail failed"

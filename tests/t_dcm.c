@@ -822,14 +822,15 @@ series_oblique_shuffled(void)
     vol_unref(v);
 }
 
-/* Uneven gaps (2, 2, 2.5) load with the median gap; different rescale per
- * slice makes a float volume of the rescaled values. */
+/* Uneven gaps (2, 2, 2.1) load with the median gap and a warning; different
+ * rescale per slice makes a float volume of the rescaled values.  A gap of
+ * 2.5 (25% off) is refused: slices would lie where they are not (issue 14). */
 static void
 series_uneven_and_rescaled(void)
 {
     static TDcm t;
     const char *d = td_dir("rescaled");
-    static const char *ipp[4] = { "0\\0\\0", "0\\0\\2", "0\\0\\4", "0\\0\\6.5" };
+    static const char *ipp[4] = { "0\\0\\0", "0\\0\\2", "0\\0\\4", "0\\0\\6.1" };
     static const char *inter[4] = { "-1024", "-1000", "0", "-1024" };
     for (int k = 0; k < 4; k++) {
         char name[16];
@@ -852,7 +853,22 @@ series_uneven_and_rescaled(void)
     T_NEAR(vol_raw_at(v, vol_index(v, 1, 0, 1)), 11 - 1000, 0);
     T_NEAR(vol_raw_at(v, vol_index(v, 1, 0, 2)), 21, 0);
     T_NEAR(vol_raw_at(v, vol_index(v, 1, 0, 3)), 31 - 1024, 0);
+    T_CONTAINS(v->warn, "uneven slices:");
+    T_CONTAINS(v->warn, "are 2.1 mm apart, loaded at the median 2 mm (slices up to 0.1 mm");
     vol_unref(v);
+    td_slice(&t, "9.9", 2, "0\\0\\6.5", "1\\0\\0\\0\\1\\0", 1, 30, "-1024");
+    td_save(&t, td_in(d, "0"));
+    T_EQ(dcm_read_series(&v, d, &e), ERR_FORMAT);
+    T_CHECK(v == NULL);
+    T_CONTAINS(e.msg, "are 2.5 mm apart, but the series' slices are 2 mm apart");
+    /* even gaps, to rounding: no warning */
+    td_slice(&t, "9.9", 2, "0\\0\\6.01", "1\\0\\0\\0\\1\\0", 1, 30, "-1024");
+    td_save(&t, td_in(d, "0"));
+    T_EQ(dcm_read_series(&v, d, &e), ERR_OK);
+    if (v) {
+        T_STREQ(v->warn, "");
+        vol_unref(v);
+    }
 }
 
 /* Without positions: Instance Number order, Slice Thickness spacing. */

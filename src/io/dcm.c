@@ -576,12 +576,33 @@ dcm_same_image(const DcmSlice *a, const DcmSlice *b, Err *e)
     return ERR_OK;
 }
 
+/* Uneven slice gaps: within DCM_GAP_QUIET of the median they are rounding
+ * (positions are stored as decimal text) and load silently; up to
+ * DCM_GAP_WARN they load at the median with a warning naming the largest
+ * deviation; beyond, the series is refused, since a volume of even slices
+ * would put slices where they are not (doc/stability.md, "Geometry checks"). */
+#define DCM_GAP_QUIET 0.01
+#define DCM_GAP_WARN 0.1
+
+/* How far the even grid at spacing dz from the first slice puts a slice
+ * from its own position (mm): what the warning says. */
+static double
+dcm_max_shift(const DcmSlice *s, size_t n, double dz)
+{
+    double m = 0;
+    for (size_t k = 1; k < n; k++) {
+        double d = fabs(s[k].key - (s[0].key + (double)k * dz));
+        m = d > m ? d : m;
+    }
+    return m;
+}
+
 /* Sorts the slices into k order and finds the slice spacing: by position
- * along the normal when every slice has one (spacing = median of the gaps;
- * uneven gaps still load with that median), else by Instance Number with
- * the first slice's thickness. */
+ * along the normal when every slice has one (spacing = median of the gaps,
+ * checked against each gap as above; a warning goes to warn), else by
+ * Instance Number with the first slice's thickness. */
 static int
-dcm_series_sort(DcmSlice *s, size_t n, double *dz, Err *e)
+dcm_series_sort(DcmSlice *s, size_t n, double *dz, char *warn, size_t wsize, Err *e)
 {
     bool all_ipp = true;
     for (size_t k = 0; k < n; k++) {
@@ -617,6 +638,27 @@ dcm_series_sort(DcmSlice *s, size_t n, double *dz, Err *e)
     size_t h = (n - 1) / 2;
     *dz = (n - 1) % 2 ? gap[h] : 0.5 * (gap[h - 1] + gap[h]);
     alloc_free(gap);
+    size_t worst = 1;
+    double dev = 0;
+    for (size_t k = 1; k < n; k++) {
+        double d = fabs((s[k].key - s[k - 1].key) - *dz);
+        if (d > dev) {
+            dev = d;
+            worst = k;
+        }
+    }
+    double g = s[worst].key - s[worst - 1].key;
+    if (dev > DCM_GAP_WARN * *dz) {
+        return err_set(e, ERR_FORMAT, "%s and %s are %.6g mm apart, but the series' slices are "
+                       "%.6g mm apart (the median gap): a series with a gap more than %g%% "
+                       "off is refused, not loaded with slices where they are not",
+                       s[worst - 1].path, s[worst].path, g, *dz, 100 * DCM_GAP_WARN);
+    }
+    if (dev > DCM_GAP_QUIET * *dz && warn) {
+        snprintf(warn, wsize, "uneven slices: %s and %s are %.6g mm apart, loaded at the median "
+                 "%.6g mm (slices up to %.3g mm from their positions)", s[worst - 1].path,
+                 s[worst].path, g, *dz, dcm_max_shift(s, n, *dz));
+    }
     return ERR_OK;
 }
 
@@ -668,8 +710,9 @@ dcm_read_series(Vol **out, const char *dir, Err *e)
         }
     }
     double dz = 1.0;
+    char warn[sizeof (*out)->warn] = "";
     if (!rc) {
-        rc = dcm_series_sort(s, n, &dz, e);
+        rc = dcm_series_sort(s, n, &dz, warn, sizeof warn, e);
     }
     if (!rc) {
         rc = dcm_volume(out, s, n, dz, NULL, dir, e);
@@ -677,6 +720,9 @@ dcm_read_series(Vol **out, const char *dir, Err *e)
     dcm_list_free(&l);
     if (!rc) {
         snprintf((*out)->format, sizeof (*out)->format, "DICOM series (%zu files)", n);
+        if (warn[0]) {
+            vol_warn(*out, "%s", warn);
+        }
     }
     return rc;
 }

@@ -31,14 +31,17 @@ def dicom():
     put("dcm_ps_1e200.dcm", dcm_set(seed, (0x28, 0x30), "1e200\\1e200"))
     put("dcm_ps_1e308.dcm", dcm_set(seed, (0x28, 0x30), "1e308\\1e308"))
     put("dcm_ps_nan.dcm", dcm_set(seed, (0x28, 0x30), "nan\\nan"))
-    # a series whose first slice lies 200 mm from the other three (1.25 mm apart)
-    d = os.path.join(HERE, "dcm_uneven")
-    os.makedirs(d, exist_ok=True)
-    for k, z in enumerate((-200.0, 0.0, 1.25, 2.5)):
-        b = dcm_set(seed, (0x20, 0x32), "0\\0\\%g" % z)
-        b = dcm_set(b, (0x20, 0x13), "%d" % (k + 1))
-        with open(os.path.join(d, "s%d.dcm" % k), "wb") as f:
-            f.write(b)
+    # a series whose first slice lies 200 mm from the other three (1.25 mm
+    # apart): refused; one whose last gap is 4% longer: loaded with a warning
+    for name, zs in (("dcm_uneven", (-200.0, 0.0, 1.25, 2.5)),
+                     ("dcm_uneven_warn", (0.0, 1.25, 2.5, 3.8))):
+        d = os.path.join(HERE, name)
+        os.makedirs(d, exist_ok=True)
+        for k, z in enumerate(zs):
+            b = dcm_set(seed, (0x20, 0x32), "0\\0\\%g" % z)
+            b = dcm_set(b, (0x20, 0x13), "%d" % (k + 1))
+            with open(os.path.join(d, "s%d.dcm" % k), "wb") as f:
+                f.write(b)
 
 
 def mha(name, spacing, extra=""):
