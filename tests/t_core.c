@@ -9,6 +9,7 @@
 #include "core/mesh.h"
 #include "core/pix.h"
 #include "core/vol.h"
+#include "io/rfile.h"
 #include "t.h"
 
 static void
@@ -163,6 +164,26 @@ mesh_grows(void)
     T_EQ(m.n_vert, 0);
 }
 
+/* An offset past the end of the file is reported as that offset, not as the
+ * end of the 8 KiB chunk the skip was reading when the file ran out. */
+static void
+rfile_seek_past_end_names_the_offset(void)
+{
+    static unsigned char buf[8540];
+    memset(buf, 7, sizeof buf);
+    const char *path = t_write_file(t_tmp("short.bin"), buf, sizeof buf);
+    RFile f;
+    Err e;
+    err_clear(&e);
+    T_EQ(rfile_open(&f, path, &e), ERR_OK);
+    T_EQ(rfile_seek(&f, 100000, "pixel data", &e), ERR_FORMAT);
+    T_CONTAINS(e.msg, "file ends after 8540 bytes, short of offset 100000 (pixel data)");
+    rfile_close(&f);
+    T_EQ(rfile_open(&f, path, &e), ERR_OK);
+    T_EQ(rfile_seek(&f, 8540, "pixel data", &e), ERR_OK);   /* exactly at the end */
+    rfile_close(&f);
+}
+
 void t_core(void);
 void
 t_core(void)
@@ -175,4 +196,5 @@ t_core(void)
     T_RUN(mat_inverse_roundtrip);
     T_RUN(pix_window_and_outside);
     T_RUN(mesh_grows);
+    T_RUN(rfile_seek_past_end_names_the_offset);
 }

@@ -122,10 +122,16 @@ rfile_seek(RFile *f, uint64_t off, const char *what, Err *e)
     unsigned char tmp[8192];
     while (f->pos < off) {
         uint64_t left = off - f->pos;
-        size_t n = left > sizeof tmp ? sizeof tmp : (size_t)left;
-        int rc = rfile_read(f, tmp, n, what, e);
+        size_t n = left > sizeof tmp ? sizeof tmp : (size_t)left, got;
+        int rc = rfile_read_some(f, tmp, n, &got, e);
         if (rc) {
             return rc;
+        }
+        /* the offset wanted, not the end of the chunk that came up short */
+        if (got < n) {
+            return err_set(e, ERR_FORMAT, "%s: file ends after %llu bytes, short of offset "
+                           "%llu (%s)", f->path, (unsigned long long)f->pos,
+                           (unsigned long long)off, what);
         }
     }
     return ERR_OK;

@@ -32,7 +32,8 @@ int rfile_read(RFile *f, void *buf, size_t n, const char *what, Err *e);
 /* Reads up to n bytes; *got receives how many (0 at end of file). */
 int rfile_read_some(RFile *f, void *buf, size_t n, size_t *got, Err *e);
 
-/* Moves forward to absolute offset off (off >= pos), failing at end of file. */
+/* Moves forward to absolute offset off (off >= pos), failing at end of file
+ * with ERR_FORMAT ("PATH: file ends after N bytes, short of offset OFF (WHAT)"). */
 int rfile_seek(RFile *f, uint64_t off, const char *what, Err *e);
 
 /* Reads a whole file (decompressing gzip) of at most max bytes into a new
