@@ -132,5 +132,10 @@ the median 1.25 mm (slices up to 0.05 mm from their positions)"
 has "$T/out" "warning:     uneven slices"
 expect 0 "$A" info "$H/dcm_uneven_warn" --json
 has "$T/out" '"warning": "uneven slices'
+# a dimension past 2^31 is quoted as the file gives it, not as a clamped 1e9
+printf 'ObjectType = Image\nNDims = 3\nDimSize = 2147483648 2 2\nElementType = MET_UCHAR\n%s\n' \
+    'ElementDataFile = LOCAL' > "$T/big.mha"
+expect 1 "$A" info "$T/big.mha"
+has "$T/err" "x dimension 2147483648 is larger than"
 
 echo "$pass passed, $fail failed"

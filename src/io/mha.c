@@ -588,8 +588,9 @@ mha_read(Vol **out, const char *path, int frame, Err *e)
     }
     int64_t d[3] = { 1, 1, 1 };
     for (int i = 0; i < 3 && i < h.ndims; i++) {
-        /* Clamped so the conversion is defined; still far too big for vol_dims_check. */
-        double x = h.dim[i] > 1e9 ? 1e9 : (h.dim[i] < -1e9 ? -1e9 : h.dim[i]);
+        /* Clamped so the conversion is defined; every value up to 9e18 converts
+         * exactly, so vol_dims_check's message quotes the file's own number. */
+        double x = h.dim[i] > 9e18 ? 9e18 : (h.dim[i] < -9e18 ? -9e18 : h.dim[i]);
         d[i] = (int64_t)x;
     }
     if ((rc = vol_dims_check(d, h.type, path, e)) != 0) {
@@ -597,11 +598,12 @@ mha_read(Vol **out, const char *path, int frame, Err *e)
     }
     double ntd = h.ndims == 4 ? h.dim[3] : 1;
     if (ntd < 1) {
-        return err_set(e, ERR_FORMAT, "%s: DimSize gives %g frames; it must be at least 1",
+        return err_set(e, ERR_FORMAT, "%s: DimSize gives %.0f frames; it must be at least 1",
                        path, ntd);
     }
     if (ntd > VOL_DIM_MAX) {
-        return err_set(e, ERR_RANGE, "%s: %g frames is more than %d", path, ntd, VOL_DIM_MAX);
+        return err_set(e, ERR_RANGE, "%s: %.0f frames is more than %d", path, ntd,
+                       VOL_DIM_MAX);
     }
     int nt = (int)ntd;
     int fr = frame < 0 ? 0 : frame;
