@@ -574,4 +574,11 @@ n=$(grep -c "^ok .*\.\(mha\|png\): " "$T/replay.out")
 # probe, profile, hist, distance, angle, area, compare, voxels, volume, iso
 n=$(grep -c "^ok measures line" "$T/replay.out")
 [ "$n" = 10 ] && ok || bad "$n of 10 measures lines compared"
+# a reader's warning is the first thing the viewer says: a NIfTI whose
+# pixdim are negative (read by their absolute value)
+tmux kill-session -t "$S" 2>/dev/null
+cp "$OLDPWD/tests/data/hostile/nii_negative.nii" "$T/neg.nii"
+tmux new-session -d -s "$S" -c "$T" -x 160 -y 48 "$A view neg.nii --graphics none; sleep 30"
+check "WARNING neg.nii: .*pixdim"
+tmux kill-session -t "$S" 2>/dev/null
 echo "$pass passed, $fail failed"

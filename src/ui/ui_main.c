@@ -174,6 +174,12 @@ ui_open(Ui *ui, const char *path)
     orient_codes(&v->ijk_to_ras, codes);
     snprintf(ui->status, sizeof ui->status, "%s: %zux%zux%zu %s, %s", path, v->dim[0], v->dim[1],
              v->dim[2], vol_type_name(v->type), codes);
+    /* what the reader had to say (uneven slices, a pixdim read by its
+     * absolute value, an unknown spacing) is the first thing shown */
+    if (v->warn[0] || !vol_spacing_known(v)) {
+        snprintf(ui->status, sizeof ui->status, "WARNING %.100s: %.200s", path,
+                 v->warn[0] ? v->warn : v->spacing_unknown);
+    }
     return ERR_OK;
 }
 
