@@ -74,6 +74,9 @@ hist_img(Hist *out, const Img *im, const uint8_t *mask, int bins, double lo, dou
             lo = 0, hi = 1;
         } else if (mn == mx) {
             lo = mn - 0.5, hi = mn + 0.5;
+            if (!(hi > lo)) { /* |mn| past 2^53: 0.5 is lost (a fuzzed compare) */
+                lo = mn - fabs(mn) * 1e-6, hi = mn + fabs(mn) * 1e-6;
+            }
         } else {
             lo = mn, hi = mx;
         }
@@ -101,8 +104,11 @@ hist_img(Hist *out, const Img *im, const uint8_t *mask, int bins, double lo, dou
         } else if (v > hi) {
             out->n_above++;
         } else {
-            long b = (long)((v - lo) * scale);
-            out->count[b < bins ? b : bins - 1]++;
+            /* a NaN or huge product (a range near the float limits) is bin 0 or
+             * the last, never an undefined conversion */
+            double f = (v - lo) * scale;
+            long b = f >= 0 && f < bins ? (long)f : (f >= bins ? bins - 1 : 0);
+            out->count[b]++;
             out->n_in++;
         }
     }

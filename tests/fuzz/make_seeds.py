@@ -199,6 +199,78 @@ def seeds_contour():
         for k in range(4, 9)) + "]}").encode())
 
 
+# pipeline: the byte layout of tests/fuzz/pipeline.h (a number is a tag and
+# its bytes: pl_num).
+def pn_int(k):
+    return bytes([k + 195])  # -35..34
+
+
+def pn_e(m, ex):
+    return bytes([ex + 12, m & 0xFF])  # m / 16 * 10^ex, m -128..127, ex -12..12
+
+
+def pn_frac(f):
+    return bytes([240, round(f * 255)])
+
+
+def pn_raw(d):
+    return bytes([255]) + struct.pack("<d", d)
+
+
+def pipeline_seed(dims, vtype, geom, opts, samples, slope=None):
+    b = bytes([d - 1 for d in dims]) + bytes([vtype - 1, (len(geom) == 12) | (2 * bool(slope))])
+    b += b"".join(geom)
+    if slope:
+        b += slope[0] + slope[1]
+    return b + opts + samples
+
+
+def pipeline_opts(level, az, el, flags=0, steps=0x23, cut=0x15, sflags=0x06):
+    return (level + bytes([0, flags]) + az + el + pn_int(10) + pn_e(24, 0) + pn_e(8, 0)
+            + pn_int(2) + pn_int(5) + pn_int(0)                     # roll zoom step cut.. window
+            + bytes([128, 100, 160]) + pn_int(1) + pn_int(2) + pn_int(3)  # point, normal
+            + bytes([sflags]) + pn_e(8, 0)                          # section flags, spacing
+            + bytes([128, 0, 128, 128, 255, 128, steps, cut])       # entry, target (fractions)
+            + pn_int(20) + pn_int(30)                               # threshold
+            + pn_int(0) + pn_int(0) + pn_int(0) + pn_int(3) + pn_int(4) + pn_int(2)
+            + bytes([0, 4, 2, 3, 2, 5, 6, 0x21]))                   # slice, compare
+
+
+def seeds_pipeline():
+    one = [pn_int(1)] * 3
+    ramp = bytes((i * 37 + (i // 8) * 11) & 0xFF for i in range(512))
+    put("pipeline", "u8_ramp", pipeline_seed((8, 8, 8), 1, one, pipeline_opts(
+        pn_e(80, 1), pn_int(30), pn_int(20)), ramp))
+    sph = b"".join(struct.pack("<h", int(1000 - 60 * ((x - 4.5) ** 2 + (y - 4.5) ** 2
+                                                     + (z - 2.5) ** 2)))
+                   for z in range(6) for y in range(10) for x in range(10))
+    put("pipeline", "i16_sphere", pipeline_seed((10, 10, 6), 3, [pn_e(8, 0), pn_e(11, 0),
+                                                                 pn_e(40, 0)],
+                                                pipeline_opts(pn_e(80, 1), pn_int(-20),
+                                                              pn_int(10), 0x4b), sph))
+    c, sn = math.cos(0.5), math.sin(0.5)
+    rot = [c, -sn, 0.2, 10, sn, c, 0, -5, 0.1, 0, -1.5, 3]   # oblique, mirrored, sheared
+    f32 = b"".join(struct.pack("<f", math.sin(i * 0.3) * 50) for i in range(6 * 7 * 5))
+    put("pipeline", "f32_oblique", pipeline_seed((6, 7, 5), 7, [pn_raw(v) for v in rot],
+                                                 pipeline_opts(pn_int(10), pn_int(-33),
+                                                               pn_int(-30), 0x96, 0x47, 0x80,
+                                                               0x01), f32))
+    put("pipeline", "aniso", pipeline_seed((12, 3, 4), 4, [pn_e(16, 5), pn_e(16, -5),
+                                                           pn_e(16, 0)],
+                                           pipeline_opts(pn_int(2), pn_int(0), pn_int(0)),
+                                           bytes(range(96))))
+    put("pipeline", "huge_spacing", pipeline_seed((8, 8, 8), 3, [pn_raw(1e200), pn_raw(1e200),
+                                                                 pn_int(1)],
+                                                  pipeline_opts(pn_int(0), pn_int(0),
+                                                                pn_int(0)), b""))
+    f64 = b"".join(struct.pack("<d", v) for v in [float("nan"), 1.0, -3.5, float("inf"), 2.0,
+                                                   0.0, 7.25, 1e300] * 4)
+    put("pipeline", "f64_nan_slope", pipeline_seed((4, 4, 2), 8, one, pipeline_opts(
+        pn_e(16, 0), pn_int(15), pn_int(-15), 0x3f), f64, (pn_e(32, 0), pn_int(-7))))
+    put("pipeline", "one_voxel", pipeline_seed((1, 1, 1), 2, one, pipeline_opts(
+        pn_int(0), pn_int(0), pn_int(0)), b"\x05"))
+
+
 for f in (seeds_nii, seeds_mha, seeds_dcm, seeds_png, seeds_npy, seeds_raw, seeds_menu,
-          seeds_calc, seeds_contour):
+          seeds_calc, seeds_contour, seeds_pipeline):
     f()

@@ -9,14 +9,14 @@
 set -u
 SECS=${1:-60}
 [ $# -gt 0 ] && shift
-TARGETS=${*:-"nii mha dcm png npy raw menu calc contour"}
+TARGETS=${*:-"nii mha dcm png npy raw menu calc contour pipeline"}
 CC=${FUZZ_CC:-clang}
 B=build-fuzz
 JOBS=${FUZZ_JOBS:-2}
-PKGS="libpng zlib"
+PKGS="libpng zlib libsixel"   # libsixel: src/show (fuzz_pipeline)
 SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined"
 CFLAGS="-std=c11 -O1 -g -fno-omit-frame-pointer -pthread -D_POSIX_C_SOURCE=200809L \
--D_DEFAULT_SOURCE $(pkg-config --cflags $PKGS 2>/dev/null) -Isrc -Itests/fuzz"
+-D_DEFAULT_SOURCE $(pkg-config --cflags $PKGS 2>/dev/null) -Isrc -Itests/fuzz -I$B/ops"
 WARN="-Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wwrite-strings \
 -Wno-unused-parameter"
 LIBS="$(pkg-config --libs $PKGS 2>/dev/null) -lm -pthread"
@@ -24,11 +24,21 @@ LIBS="$(pkg-config --libs $PKGS 2>/dev/null) -lm -pthread"
 command -v "$CC" >/dev/null || { echo "fuzz: $CC not found (libFuzzer needs clang)"; exit 1; }
 mkdir -p $B/obj $B/crashes $B/log || exit 1
 
-# The library: only what the readers and parsers need (io, core, alg, script;
-# show/job/ui are not reached).  Rebuilt when a source is newer than its object.
-for s in src/core/*.c src/io/*.c src/alg/*.c src/script/*.c; do
+# The operation registry (as the Makefile makes it): the OP_DECLARE lines,
+# replaced only when they change so that op_table.o is rebuilt then alone.
+mkdir -p $B/ops || exit 1
+sed -n 's/^OP_\(DECLARE\|ACTION\|ACTION_F\)(\([a-z_0-9]*\)[,)].*$/OP_ENTRY(\2)/p' \
+    src/ops/op_*.c >$B/ops/ops.inc.tmp || exit 1
+cmp -s $B/ops/ops.inc.tmp $B/ops/ops.inc && rm -f $B/ops/ops.inc.tmp \
+    || mv $B/ops/ops.inc.tmp $B/ops/ops.inc
+
+# The library: what the readers, parsers and the operations need (core, io,
+# alg, script; ops and show for fuzz_pipeline; job/ui are not reached).
+# Rebuilt when a source is newer than its object.
+for s in src/core/*.c src/io/*.c src/alg/*.c src/script/*.c src/ops/*.c src/show/*.c; do
     o=$B/obj/$(echo "$s" | tr / _ | sed 's/\.c$/.o/')
-    if [ ! -f "$o" ] || [ "$s" -nt "$o" ] || [ -n "$(find src -name '*.h' -newer "$o")" ]; then
+    if [ ! -f "$o" ] || [ "$s" -nt "$o" ] || [ -n "$(find src -name '*.h' -newer "$o")" ] \
+        || [ $B/ops/ops.inc -nt "$o" ]; then
         echo "$s $o"
     fi
 done | xargs -r -P "$(nproc)" -n 2 sh -c \
@@ -46,7 +56,7 @@ maxlen() {
         dcm) echo 16384 ;;
         nii|mha|png|npy) echo 8192 ;;
         raw) echo 2048 ;;
-        menu|calc|contour) echo 4096 ;;
+        menu|calc|contour|pipeline) echo 4096 ;;
     esac
 }
 
