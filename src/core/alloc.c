@@ -126,6 +126,12 @@ alloc_fail_after(long n)
     atomic_store(&g_fail_after, n);
 }
 
+long
+alloc_fail_left(void)
+{
+    return atomic_load(&g_fail_after);
+}
+
 const char *
 alloc_size_str(char *buf, size_t len, double bytes)
 {

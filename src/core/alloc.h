@@ -57,6 +57,12 @@ int alloc_limit_init(Err *e);
  * and disarms it after (the countdown is process-wide). */
 void alloc_fail_after(long n);
 
+/* The countdown left: armed with n, n minus the allocations made since
+ * (0 once the fault has fired, or when disarmed).  A test arms LONG_MAX to
+ * count a run's allocations, and reads it after a run to tell whether the
+ * fault fired. */
+long alloc_fail_left(void);
+
 /* For a program's main: image-sized blocks (a frame, a slice) that come and
  * go at every redraw are served from the heap and kept, not mapped afresh
  * (their pages faulted in and zeroed) each time.  glibc only; else nothing. */

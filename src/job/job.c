@@ -31,10 +31,11 @@ job_new(const char *name, JobRunFn run, void *ctx, JobFreeFn ctx_free, JobFreeFn
      * fault injection (alloc_fail_after) the tests arm to reach this path */
     Job *j = alloc_zero(1, sizeof *j, "job", NULL);
     if (!j) {
+        /* the message first: the name may live in ctx (the viewer's title) */
+        err_set(e, ERR_NOMEM, "job '%s': out of memory", name ? name : "?");
         if (ctx && ctx_free) {
             ctx_free(ctx);
         }
-        err_set(e, ERR_NOMEM, "job '%s': out of memory", name ? name : "?");
         return NULL;
     }
     atomic_init(&j->refs, 1);
