@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "alg/hist.h"
+#include "alg/pctl.h"
 #include "core/alloc.h"
 #include "fuzz/pipeline.h"
 #include "t.h"
@@ -132,6 +133,28 @@ hist_constant_huge_value(void)
     img_free(im);
 }
 
+/* What fuzz_pipeline found in slice: a float64 volume spanning -1e308 ..
+ * 1e308 made the percentile span b - a infinite, the bin inf * 0 = NaN and
+ * the window NaN. */
+static void
+pctl_span_near_dbl_max(void)
+{
+    Err e = { 0 };
+    Vol *v = vol_new(VOL_F64, (size_t[3]){ 4, 1, 1 }, "t", &e);
+    T_CHECK(v != NULL);
+    if (!v) {
+        return;
+    }
+    double *d = v->data;
+    d[0] = -1e308, d[1] = 1e308, d[2] = 0, d[3] = 1.7e308;
+    double lo, hi;
+    T_EQ(pctl_vol(v, 0, 100, &lo, &hi, &e), ERR_OK);
+    T_CHECK(isfinite(lo) && isfinite(hi));
+    T_NEAR(lo, -1e308, 1e305);
+    T_NEAR(hi, 1.7e308, 1e305);
+    vol_unref(v);
+}
+
 void t_fuzzpipe(void);
 
 void
@@ -140,4 +163,5 @@ t_fuzzpipe(void)
     T_RUN(seeds_run_clean);
     T_RUN(kept_inputs_run_clean);
     T_RUN(hist_constant_huge_value);
+    T_RUN(pctl_span_near_dbl_max);
 }

@@ -44,12 +44,15 @@ pctl_values(const PctlSrc *src, size_t n, size_t stride, double p_lo, double p_h
     if (!bins) {
         return ERR_NOMEM;
     }
-    double scale = PCTL_BINS / (b - a);
+    /* half the span: b - a overflows for values near +-DBL_MAX (a float64 scan
+     * or a large slope; fuzz_pipeline), and inf * 0 made a NaN bin index */
+    double w = b / 2 - a / 2;
     for (size_t i = 0; i < n; i += stride) {
         double x = pctl_at(src, i);
         if (isfinite(x)) {
-            long k = (long)((x - a) * scale);
-            bins[k >= PCTL_BINS ? PCTL_BINS - 1 : k]++;
+            double f = (x / 2 - a / 2) / w * PCTL_BINS;
+            long k = f >= PCTL_BINS ? PCTL_BINS - 1 : (f > 0 ? (long)f : 0);
+            bins[k]++;
         }
     }
     double want[2] = { p_lo, p_hi }, res[2];
@@ -62,7 +65,8 @@ pctl_values(const PctlSrc *src, size_t n, size_t stride, double p_lo, double p_h
         }
         double frac = bins[k] ? (target - acc) / (double)bins[k] : 0.0;
         frac = frac < 0 ? 0 : (frac > 1 ? 1 : frac);
-        res[q] = a + (k + frac) / scale;
+        double t = (k + frac) / PCTL_BINS * w;
+        res[q] = a + t + t;
     }
     alloc_free(bins);
     *lo = res[0];
