@@ -3,9 +3,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-#include <unistd.h>
 
 #include "../alg/pctl.h"
+#include "../core/par.h"
 #include "../core/alloc.h"
 #include "../io/rfile.h"
 #include "cli.h"
@@ -30,11 +30,8 @@ cmp_dbl(const void *a, const void *b)
 int
 cli_op_threads(const OpArgs *a)
 {
-    if (op_given(a, "threads")) {
-        return (int)op_int(a, "threads");
-    }
-    long n = sysconf(_SC_NPROCESSORS_ONLN);
-    return n < 1 ? 1 : n > 64 ? 64 : (int)n;
+    /* --threads as given (its field caps it at 64), else the online cores, at most 64 */
+    return par_threads(op_given(a, "threads") ? (int)op_int(a, "threads") : 0, 64);
 }
 
 static void

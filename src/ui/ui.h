@@ -120,6 +120,8 @@ void ui_gfx_put(const Ui *ui, const Pix *p, int row, int col);
 /* ui_win.c: windows and layout */
 UiWin *ui_win_add(Ui *ui, UiWinKind kind, const char *title);
 void ui_win_close(Ui *ui, int idx);
+/* Focuses w (one of ui's windows). */
+void ui_win_focus(Ui *ui, const UiWin *w);
 void ui_layout(Ui *ui, int rows, int cols);
 /* The pixel raster for a window's content area, made at its real size. */
 Pix *ui_win_raster(Ui *ui, UiWin *w, int *cells_w, int *cells_h);

@@ -7,7 +7,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "../alg/calc.h"
 #include "../alg/cmproi.h"
@@ -32,6 +31,7 @@
 #include "../alg/rot.h"
 #include "../alg/zoom.h"
 #include "../core/alloc.h"
+#include "../core/par.h"
 #include "../core/orient.h"
 #include "../io/meshio.h"
 #include "../io/vio.h"
@@ -84,8 +84,7 @@ ui_journal(Ui *ui, const char *fmt, ...)
 int
 ui_threads(void)
 {
-    long n = sysconf(_SC_NPROCESSORS_ONLN);
-    return n < 1 ? 1 : n > 64 ? 64 : (int)n;
+    return par_threads(0, 64);
 }
 
 void

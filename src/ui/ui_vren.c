@@ -378,11 +378,7 @@ render_window(Ui *ui, const char *title, OpArgs *a, RenderJob *rj)
     w->az = rj->o.view.az;
     w->el = rj->o.view.el;
     w->zoom = 1;
-    for (int i = 0; i < ui->n_wins; i++) {
-        if (ui->wins[i] == w) {
-            ui->focus = i;
-        }
-    }
+    ui_win_focus(ui, w);
     ui_relayout_now(ui); /* the window needs its size before the render starts */
     return w;
 }
@@ -432,11 +428,7 @@ op_rehearse_new(Ui *ui, const OpArgs *oa)
         char pt[80];
         snprintf(pt, sizeof pt, "%d tissues along the path", ++ui->n_results);
         ui_plot_window(ui, pt, dist, val, n, PLOT_LINES, "depth from the entry (mm)", "value");
-        for (int i = 0; i < ui->n_wins; i++) {
-            if (ui->wins[i] == w) {
-                ui->focus = i; /* PgDn / PgUp step the rehearsal */
-            }
-        }
+        ui_win_focus(ui, w); /* PgDn / PgUp step the rehearsal */
     }
     alloc_free(dist);
     alloc_free(val);

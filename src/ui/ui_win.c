@@ -35,6 +35,16 @@ ui_win_add(Ui *ui, UiWinKind kind, const char *title)
 }
 
 void
+ui_win_focus(Ui *ui, const UiWin *w)
+{
+    for (int i = 0; i < ui->n_wins; i++) {
+        if (ui->wins[i] == w) {
+            ui->focus = i;
+        }
+    }
+}
+
+void
 ui_win_close(Ui *ui, int idx)
 {
     if (idx < 0 || idx >= ui->n_wins) {
