@@ -43,10 +43,6 @@ int cli_fail(const Err *e);
 /* Prints "anamica CMD: MSG" + "try 'anamica CMD --help'" and returns CLI_USAGE. */
 int cli_usage(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
-/* If argv[*i] is `name` (with the value in the next argument or after '='),
- * stores the value, advances *i and returns true. */
-bool cli_opt(char **argv, int argc, int *i, const char *name, const char **val);
-bool cli_flag(char **argv, int *i, const char *name);
 bool cli_is_help(const char *arg);
 
 /* Input options common to every command that reads a scan:

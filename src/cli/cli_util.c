@@ -48,37 +48,6 @@ cli_is_help(const char *arg)
     return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
 }
 
-bool
-cli_opt(char **argv, int argc, int *i, const char *name, const char **val)
-{
-    const char *a = argv[*i];
-    size_t n = strlen(name);
-    if (strncmp(a, name, n) != 0) {
-        return false;
-    }
-    if (a[n] == '=') {
-        *val = a + n + 1;
-        return true;
-    }
-    if (a[n] != '\0') {
-        return false;
-    }
-    if (*i + 1 >= argc) {
-        *val = NULL; /* caller reports the missing value */
-        return true;
-    }
-    *val = argv[++*i];
-    return true;
-}
-
-bool
-cli_flag(char **argv, int *i, const char *name)
-{
-    return strcmp(argv[*i], name) == 0;
-}
-
-
-
 int
 cli_input_load(const CliInput *in, Vol **out)
 {
@@ -155,7 +124,6 @@ cli_parse_long(const char *s, long *out)
     *out = v;
     return true;
 }
-
 
 static void
 cli_labels_draw(Pix *p, const Img *im)

@@ -6,6 +6,7 @@
  * frees happen outside the mutex (why: freeing a half-gigabyte volume must
  * not stall the UI thread's snapshot).
  */
+#include "../core/par.h"
 #include "sched.h"
 
 #include <errno.h>
@@ -166,8 +167,7 @@ sched_new(Sched **out, int n_workers, Err *e)
                        "to %d", n_workers, SCHED_MAX_WORKERS);
     }
     if (n_workers == 0) {
-        long nc = sysconf(_SC_NPROCESSORS_ONLN);
-        n_workers = nc < 1 ? 1 : nc > SCHED_MAX_WORKERS ? SCHED_MAX_WORKERS : (int)nc;
+        n_workers = par_threads(0, SCHED_MAX_WORKERS);
     }
     Sched *s = alloc_zero(1, sizeof *s, "scheduler", e);
     if (!s) {

@@ -280,24 +280,7 @@ op_render_setup(RenderJob *j, const OpArgs *a, Vol *vol, int threads, Err *e)
     return ERR_OK;
 }
 
-/* Appends printf output to a memstream; a full memory shows at fclose. */
-#define PUT(fp, ...) fprintf(fp, __VA_ARGS__)
-
 static const char *const mode_names[] = { "surface", "transparent", "mip" };
-
-/* s as a JSON string (control bytes as '?'). */
-static void
-put_jstr(FILE *fp, const char *s)
-{
-    fputc('"', fp);
-    for (const char *c = s ? s : ""; *c; c++) {
-        if (*c == '"' || *c == '\\') {
-            fputc('\\', fp);
-        }
-        fputc((unsigned char)*c < 0x20 ? '?' : *c, fp);
-    }
-    fputc('"', fp);
-}
 
 /* One picture: the view (or one rehearsal step) into res (IMAGE). */
 static int
@@ -375,25 +358,25 @@ picture(OpResult *res, const OpArgs *a, RenderJob *j, Vol *vol, const VrenBricks
         free(js);
         return err_set(e, ERR_NOMEM, "render: out of memory");
     }
-    PUT(jf, "\"file\": ");
-    put_jstr(jf, a->n_pos > 0 ? a->pos[0] : NULL);
-    PUT(jf, ", \"mode\": \"%s\"", mode_names[o->tf.mode]);
-    PUT(tf, "%s %s az %.0f el %.0f %dx%d\n", mode_names[o->tf.mode],
+    fprintf(jf, "\"file\": ");
+    text_json_put(jf, a->n_pos > 0 ? a->pos[0] : "");
+    fprintf(jf, ", \"mode\": \"%s\"", mode_names[o->tf.mode]);
+    fprintf(tf, "%s %s az %.0f el %.0f %dx%d\n", mode_names[o->tf.mode],
         op_str(a, "preset") ? op_str(a, "preset") : "", o->view.az, o->view.el, im->w, im->h);
     if (j->rehearse) {
-        PUT(jf, ", \"step\": %ld, \"depth_mm\": %.3f", op_int(a, "show-step"),
+        fprintf(jf, ", \"step\": %ld, \"depth_mm\": %.3f", op_int(a, "show-step"),
             rehearse_depth(&j->plan, (int)op_int(a, "show-step")));
     }
     if (j->max_error > 0) {
         op_measure(res, "max_error", j->max_error, NULL);
         op_measure(res, "error_estimate", acc.rmse, NULL);
         op_measure(res, "error_seconds", asec, "s");
-        PUT(jf, ", \"error_met\": %s, \"error_curve\": [", acc.met ? "true" : "false");
+        fprintf(jf, ", \"error_met\": %s, \"error_curve\": [", acc.met ? "true" : "false");
         for (int k = 0; k < acc.n; k++) {
-            PUT(jf, "%s[%.6g, %.6g]", k ? ", " : "", acc.steps[k], acc.errs[k]);
+            fprintf(jf, "%s[%.6g, %.6g]", k ? ", " : "", acc.steps[k], acc.errs[k]);
         }
-        PUT(jf, "]");
-        PUT(tf, "step %.4g mm: estimated error %.3f %s %.3g (rays 1 in %dx%d, reference "
+        fprintf(jf, "]");
+        fprintf(tf, "step %.4g mm: estimated error %.3f %s %.3g (rays 1 in %dx%d, reference "
             "step %.4g mm, %.2f s)\n", acc.step, acc.rmse, acc.met ? "<=" : "above the target",
             j->max_error, acc.rays_k, acc.rays_k, acc.ref_step, asec);
     }
@@ -441,17 +424,17 @@ rehearse_all(OpResult *res, const OpArgs *a, RenderJob *j, Vol *vol, Progress *p
     int n = 0;
     rc = rc ? rc : rehearse_profile(&dist, &val, &n, vol, pl, 1.0, e);
     if (!rc) {
-        PUT(jf, "\"length_mm\": %.3f, \"profile\": [", pl->length);
-        PUT(tf, "path length %.2f mm; profile (mm value):\n", pl->length);
+        fprintf(jf, "\"length_mm\": %.3f, \"profile\": [", pl->length);
+        fprintf(tf, "path length %.2f mm; profile (mm value):\n", pl->length);
         for (int i = 0; i < n; i++) {
             if (isnan(val[i])) {
-                PUT(jf, "%s[%.3f, null]", i ? ", " : "", dist[i]);
+                fprintf(jf, "%s[%.3f, null]", i ? ", " : "", dist[i]);
             } else {
-                PUT(jf, "%s[%.3f, %.6g]", i ? ", " : "", dist[i], val[i]);
+                fprintf(jf, "%s[%.3f, %.6g]", i ? ", " : "", dist[i], val[i]);
             }
-            PUT(tf, "%.2f %.6g\n", dist[i], val[i]);
+            fprintf(tf, "%.2f %.6g\n", dist[i], val[i]);
         }
-        PUT(jf, "]");
+        fprintf(jf, "]");
     }
     if (jf) {
         fclose(jf);

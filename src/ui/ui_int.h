@@ -24,7 +24,7 @@ const char *ui_arg(const UiArgs *a, const char *name, const char *def);
 KeyCode ui_key_from_curses(int ch);
 
 /* What a job's result is (job_set_kind): results reach windows by it. */
-enum { UI_JOB_IMG = 1, UI_JOB_OP, UI_JOB_ISO, UI_JOB_VREN };
+enum { UI_JOB_OP = 1, UI_JOB_VREN };
 
 /* ui_run.c: an operation of src/ops run as a job from args (presets and form
  * values); false when op is not one the viewer runs this way. */

@@ -44,6 +44,18 @@ static const struct {
 
 static bool ui_bound(const Ui *ui, MenuContext ctx, KeyCode k);
 
+/* Whether ctx's own bindings (not the global ones) bind k. */
+static bool
+ui_bound_in(const Ui *ui, MenuContext ctx, KeyCode k)
+{
+    for (int i = 0; i < ui->menu->n_binds; i++) {
+        if (ui->menu->binds[i].ctx == ctx && ui->menu->binds[i].key == k) {
+            return true;
+        }
+    }
+    return false;
+}
+
 /* The help of context ctx, made from the bindings in force: the script's keys
  * of ctx, then its global keys and menu accelerators, then the built-in keys
  * the script leaves free.  Returns the line count. */
@@ -67,7 +79,7 @@ ui_help_text(const Ui *ui, MenuContext ctx, char (*l)[120], int max)
             if (pass < 2) {
                 const MenuBind *b = &m->binds[i];
                 MenuContext want = pass == 0 ? ctx : MENU_CTX_GLOBAL;
-                if (b->ctx != want || (pass == 1 && ui_bound(ui, ctx, b->key))) {
+                if (b->ctx != want || (pass == 1 && ui_bound_in(ui, ctx, b->key))) {
                     continue; /* the context's own binding of the key wins */
                 }
                 k = b->key, op = b->op, args = b->args, n_args = b->n_args;

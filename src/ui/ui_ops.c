@@ -142,18 +142,9 @@ ui_jobs_collect(Ui *ui)
     Job *j;
     while ((j = sched_completed_pop(ui->sched)) != NULL) {
         JobState st = job_state(j);
-        if (job_kind(j) == UI_JOB_OP) {
-            if (st == JOB_DONE) {
-                ui_op_collect(ui, j);
-            } else if (st == JOB_FAILED) {
-                ui_say(ui, "%s failed: %s", job_name(j), job_err(j)->msg);
-            } else if (st == JOB_CANCELLED) {
-                ui_say(ui, "cancelled: %s", job_name(j));
-            }
-            job_unref(j);
-            continue;
-        }
-        if (job_kind(j) == UI_JOB_VREN) {
+        if (job_kind(j) == UI_JOB_OP && st == JOB_DONE) {
+            ui_op_collect(ui, j);
+        } else if (job_kind(j) == UI_JOB_VREN) {
             ui_vren_job_done(ui, j);
         } else if (st == JOB_FAILED) {
             ui_say(ui, "%s failed: %s", job_name(j), job_err(j)->msg);

@@ -377,8 +377,7 @@ render_window(Ui *ui, const char *title, OpArgs *a, RenderJob *rj)
     w->rargs = keep;
     w->az = rj->o.view.az;
     w->el = rj->o.view.el;
-    w->zoom = 1;
-    ui_win_focus(ui, w);
+    w->zoom = 1; /* ui_win_add has focused it */
     ui_relayout_now(ui); /* the window needs its size before the render starts */
     return w;
 }
