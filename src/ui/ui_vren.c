@@ -21,7 +21,9 @@
 
 typedef struct UiVrenJob {
     Vol *vol;            /* a reference of its own */
-    RenderJob rj;        /* rj.o.cuts points into rj.cuts */
+    OpArgs args;         /* the frame's render (or rehearse) arguments */
+    const VrenBricks *bricks; /* the viewer's, borrowed; NULL: this job makes them */
+    int threads;
     int wid;             /* the window the image goes to */
     unsigned gen;        /* the window's view generation it renders */
 } UiVrenJob;
@@ -42,6 +44,7 @@ vren_job_free(void *p)
     UiVrenJob *j = p;
     if (j) {
         vol_unref(j->vol);
+        op_args_free(&j->args);
         free(j);
     }
 }
@@ -57,6 +60,8 @@ vren_result_free(void *p)
     }
 }
 
+/* One frame: the command line's own run (op_render_run), so the picture is
+ * the one `anamica render` draws from the journalled line. */
 static int
 vren_job_run(void **out, void *ctx, Progress *pg, Err *e)
 {
@@ -67,22 +72,28 @@ vren_job_run(void **out, void *ctx, Progress *pg, Err *e)
     }
     r->wid = j->wid;
     r->gen = j->gen;
-    r->preview = j->rj.o.preview;
+    r->preview = (int)op_int(&j->args, "preview");
     r->vol = j->vol;
-    tf_display_window(&j->rj.o.tf, &r->lo, &r->hi);
     int rc = ERR_OK;
-    if (!j->rj.o.bricks) {
+    if (!j->bricks) {
         /* the first rendering of this volume makes the brick grid, once */
         rc = vren_bricks_new(&r->bricks, j->vol, e);
-        j->rj.o.bricks = r->bricks;
+        j->bricks = r->bricks;
     }
-    if (!rc) {
-        rc = vren_render(&r->img, NULL, j->vol, &j->rj.o, pg, e);
-    }
-    if (rc) {
+    OpResult res;
+    op_result_init(&res);
+    OpIn in = { .vol = j->vol, .threads = j->threads };
+    rc = rc ? rc : op_render_run(&res, &j->args, &in, j->bricks, pg, e);
+    if (rc || !res.img) {
+        op_result_free(&res);
         vren_result_free(r);
-        return rc;
+        return rc ? rc : err_set(e, ERR_FORMAT, "render: no picture");
     }
+    r->img = res.img;
+    res.img = NULL;
+    r->lo = res.window[0];
+    r->hi = res.window[1];
+    op_result_free(&res);
     *out = r;
     return ERR_OK;
 }
@@ -146,41 +157,28 @@ vren_submit(Ui *ui, UiWin *w, int preview)
 {
     Err e;
     err_clear(&e);
-    int cw, ch;
-    Pix *r = ui_win_raster(ui, w, &cw, &ch);
-    if (!r || !ui->vol || !w->rargs) {
-        pix_free(r);
+    int pw, ph;
+    if (!ui->vol || !w->rargs || !ui_win_px(ui, w, &pw, &ph)) {
         return;
     }
     UiVrenJob *j = calloc(1, sizeof *j);
     if (!j) {
-        pix_free(r);
         return;
     }
-    w->ren_pw = r->w;
-    w->ren_ph = r->h;
-    pix_free(r);
-    OpArgs a;
-    int rc = frame_args(w, w->ren_pw, w->ren_ph, preview, &a, &e);
-    if (!rc) {
-        rc = op_render_setup(&j->rj, &a, ui->vol, ui_threads(), &e);
-        op_args_free(&a);
-    }
-    if (!rc && w->plan && j->rj.n_cuts < VREN_CUTS_MAX) {
-        /* the rehearsal channel down to the current step, seen along the path */
-        rc = rehearse_cut(&j->rj.cuts[j->rj.n_cuts], w->plan, w->step, &e);
-        j->rj.o.n_cuts = j->rj.n_cuts + 1;
-    }
-    if (rc) {
+    w->ren_pw = pw;
+    w->ren_ph = ph;
+    /* the setup runs in the job: op_render_run does it, as on the command line */
+    if (frame_args(w, w->ren_pw, w->ren_ph, preview, &j->args, &e)) {
         ui_say(ui, "%s", e.msg);
+        op_args_free(&j->args); /* what a partial copy holds (none when it failed first) */
         free(j);
         return;
     }
-    j->rj.o.cuts = j->rj.cuts;
     j->vol = vol_ref(ui->vol);
+    j->threads = ui_threads();
     j->wid = w->wid;
     j->gen = w->ren_gen;
-    j->rj.o.bricks = ui->bricks; /* borrowed; the UI frees them only when no job runs */
+    j->bricks = ui->bricks; /* borrowed; the UI frees them only when no job runs */
     char name[112];
     const char *pv = preview > 1 ? " (preview)" : "";
     if (w->plan) {
