@@ -26,9 +26,6 @@ KeyCode ui_key_from_curses(int ch);
 /* What a job's result is (job_set_kind): results reach windows by it. */
 enum { UI_JOB_OP = 1, UI_JOB_VREN };
 
-/* ui_run.c: an operation of src/ops run as a job from args (presets and form
- * values); false when op is not one the viewer runs this way. */
-bool ui_op_generic(Ui *ui, const Op *op, const UiArgs *args);
 /* Runs parsed arguments (taken over) on the focused window's image or volume
  * where they name no input; ui_op_collect journals the line and opens the result. */
 void ui_op_submit(Ui *ui, OpArgs *args);

@@ -380,11 +380,11 @@ ui_op_run(Ui *ui, int op, UiArgs *args)
     for (size_t k = 0; k < sizeof own / sizeof own[0]; k++) {
         mine = mine || strcmp(name, own[k]) == 0;
     }
-    if (!mine && ui_op_generic(ui, op_find(name), args)) {
-        return;
-    }
+    /* the item's presets and the form's values, checked by the table once
+     * (check_menu has already refused names the operation lacks) */
+    const Op *o = op_find(name);
     OpArgs oa;
-    op_args_init(&oa, op_find(name));
+    op_args_init(&oa, o);
     for (int i = 0; i < args->n; i++) {
         Err e;
         if (args->value[i][0] && op_args_find(&oa, args->name[i]) >= 0
@@ -393,6 +393,10 @@ ui_op_run(Ui *ui, int op, UiArgs *args)
             op_args_free(&oa);
             return;
         }
+    }
+    if (!mine && o->run && !(o->flags & OP_NOUI)) {
+        ui_op_submit(ui, &oa); /* takes the arguments over */
+        return;
     }
     ui_action(ui, name, w, &oa);
     op_args_free(&oa);

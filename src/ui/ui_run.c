@@ -519,27 +519,6 @@ ui_op_submit(Ui *ui, OpArgs *args)
     job_unref(job);
 }
 
-bool
-ui_op_generic(Ui *ui, const Op *op, const UiArgs *args)
-{
-    if (!op || !op->run || (op->flags & OP_NOUI)) {
-        return false;
-    }
-    Err e;
-    err_clear(&e);
-    OpArgs a;
-    op_args_init(&a, op);
-    for (int i = 0; i < args->n; i++) {
-        if (args->value[i][0] && op_args_set(&a, args->name[i], args->value[i], &e)) {
-            ui_say(ui, "%s: %s", op->name, e.msg);
-            op_args_free(&a);
-            return true;
-        }
-    }
-    ui_op_submit(ui, &a);
-    return true;
-}
-
 /* ---- results, by kind ---- */
 
 static void
