@@ -585,6 +585,22 @@ ui_keep_result(Ui *ui, const char *line, const char *name, const OpResult *res)
     (void)e;
 }
 
+/* Shows text (cut into its lines, in place) in a box until a key is pressed. */
+static void
+popup_text(Ui *ui, const char *title, char *text)
+{
+    const char *lines[80];
+    int n = 0;
+    for (char *p = text; p && *p && n < 80; n++) {
+        lines[n] = p;
+        p = strchr(p, '\n');
+        if (p) {
+            *p++ = '\0';
+        }
+    }
+    ui_popup(ui, title, lines, n);
+}
+
 void
 ui_op_collect(Ui *ui, Job *j)
 {
@@ -671,16 +687,7 @@ ui_op_collect(Ui *ui, Job *j)
             ui_say(ui, "wrote %s", r->source);
         }
     } else if (res->kind == OPR_TEXT && res->text) {
-        const char *lines[64];
-        int n = 0;
-        for (char *p = res->text; p && *p && n < 64; n++) {
-            lines[n] = p;
-            p = strchr(p, '\n');
-            if (p) {
-                *p++ = '\0';
-            }
-        }
-        ui_popup(ui, title, lines, n);
+        popup_text(ui, title, res->text);
     } else {
         show_measures(ui, r);
     }
@@ -772,16 +779,7 @@ ui_command_run(Ui *ui, const char *text)
         if (fp) {
             op_help(fp, op);
             fclose(fp);
-            const char *lines[80];
-            int n = 0;
-            for (char *p = buf; p && *p && n < 80; n++) {
-                lines[n] = p;
-                p = strchr(p, '\n');
-                if (p) {
-                    *p++ = '\0';
-                }
-            }
-            ui_popup(ui, op->name, lines, n);
+            popup_text(ui, op->name, buf);
         }
         free(buf);
         op_args_free(&a);
